@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.22)
+project(cdecom VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Exact collision detection for multi-section constant-curvature continuum arms")
+
+# Release by default: the benchmarks are the product's measurements.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(CDECOM_WERROR "Treat warnings in the project's own code as errors (CI turns this on)" OFF)
+option(CDECOM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CDECOM_CORE_ONLY "Build only the Eigen-only core library (for linking into planners)" OFF)
+
+include(GNUInstallDirs)
+include(cmake/cdecom_warnings.cmake)
+
+# ---- dependencies, all from Debian 12 packages (scripts/setup installs them) -------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(CDECOM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+
+if(NOT CDECOM_CORE_ONLY)
+  find_package(assimp 5.2 REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)
+  find_package(TBB REQUIRED)
+  find_package(fcl 0.7 REQUIRED)
+  find_package(CGAL 5.5 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  # Bullet's CMake config is broken on Debian; its double-precision build is only reachable by pkg-config.
+  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64>=3.24)
+  pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode>=0.16)
+  find_package(benchmark REQUIRED)
+  message(STATUS "cdecom dependencies: Eigen ${Eigen3_VERSION}, assimp ${assimp_VERSION}, "
+                 "nlohmann_json ${nlohmann_json_VERSION}, TBB ${TBB_VERSION}, FCL ${fcl_VERSION}, "
+                 "CGAL ${CGAL_VERSION}, Bullet ${BULLET_VERSION} (float64), ODE ${ODE_VERSION}, "
+                 "benchmark ${benchmark_VERSION}")
+endif()
+
+# Where scripts/fetch-datasets caches the paper's meshes (ignored by git).
+set(CDECOM_DATASET_CACHE "${PROJECT_SOURCE_DIR}/datasets/cache" CACHE PATH "Fetched dataset folder")
+
+add_subdirectory(core)
+if(NOT CDECOM_CORE_ONLY)
+  add_subdirectory(io)
+  add_subdirectory(apps)
+endif()
+if(CDECOM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- install and export cdecom::core for find_package(cdecom) ----------------------------------
+include(CMakePackageConfigHelpers)
+install(TARGETS cdecom_core EXPORT cdecomTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY core/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT cdecomTargets NAMESPACE cdecom:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cdecom)
+configure_package_config_file(cmake/cdecomConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/cdecomConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cdecom)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cdecomConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cdecomConfig.cmake ${PROJECT_BINARY_DIR}/cdecomConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cdecom)

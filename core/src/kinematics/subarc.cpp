@@ -1,0 +1,54 @@
+#include "cdecom/kinematics/subarc.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cdecom/kinematics/stable_functions.h"
+
+namespace cdecom {
+
+Vec3 SubArc::point(double lambda) const {
+  const double a = 1 - lambda;
+  const double b0 = a * a, b1 = 2 * omega * lambda * a, b2 = lambda * lambda;
+  return (b0 * B0 + b1 * B1 + b2 * B2) / (b0 + b1 + b2);
+}
+
+int subarc_count(double kappa, double s) {
+  const double half_pi = 0.5 * std::acos(-1.0);
+  const double pieces = std::ceil(std::abs(kappa * s) / half_pi);
+  return std::max(1, static_cast<int>(pieces));
+}
+
+void append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out) {
+  const int m = subarc_count(sec.kappa, sec.s);
+  const double len = sec.s / m;
+  const double half = 0.5 * sec.kappa * len;  // θℓ/2, |θℓ/2| ≤ π/4
+  for (int j = 0; j < m; ++j) {
+    SubArc a;
+    a.f0 = F * arc_transform(sec.kappa, j * len);
+    const Frame f1 = F * arc_transform(sec.kappa, (j + 1) * len);
+    a.B0 = a.f0.translation();
+    a.B2 = f1.translation();
+    a.t0 = a.f0.linear().col(2);
+    a.t1 = f1.linear().col(2);
+    a.B1 = a.B0 + (0.5 * len * tanc(half)) * a.t0;
+    a.omega = std::cos(half);
+    a.kappa = sec.kappa;
+    a.len = len;
+    a.w = sec.w;
+    a.section = section_index;
+    a.index = j;
+    a.count = m;
+    out.push_back(a);
+  }
+}
+
+std::vector<SubArc> make_subarcs(const Arm& arm, const ArmFrames& frames) {
+  std::vector<SubArc> out;
+  out.reserve(arm.sections.size() * 2);
+  for (std::size_t i = 0; i < arm.sections.size(); ++i)
+    append_subarcs(frames.start[i], arm.sections[i], static_cast<int>(i), out);
+  return out;
+}
+
+}  // namespace cdecom

@@ -1,0 +1,20 @@
+include(GoogleTest)
+
+# cdecom_add_test(NAME SOURCES... LIBS libs...): one GoogleTest binary, each TEST a CTest test.
+function(cdecom_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    CDECOM_DATASET_CACHE="${CDECOM_DATASET_CACHE}"
+    CDECOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    CDECOM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  cdecom_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(paper)
+if(NOT CDECOM_CORE_ONLY)
+  add_subdirectory(io)
+endif()

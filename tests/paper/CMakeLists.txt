@@ -1,0 +1,1 @@
+# tests of the paper's algorithm as published (core/…/paper)
