@@ -1,0 +1,6 @@
+# The `cdecom` command-line program (build/bin/cdecom).
+add_executable(cdecom cdecom/main.cpp cdecom/options.cpp cdecom/mesh_info.cpp cdecom/check.cpp)
+target_link_libraries(cdecom PRIVATE cdecom::io cdecom::core)
+target_compile_definitions(cdecom PRIVATE CDECOM_VERSION="${PROJECT_VERSION}")
+cdecom_warnings(cdecom)
+install(TARGETS cdecom RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

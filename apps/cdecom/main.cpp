@@ -1,0 +1,51 @@
+// cdecom: exact collision detection for continuum arms, and the tools around it.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "cdecom/error.h"
+#include "commands.h"
+
+namespace {
+
+const char* kHelp = R"(cdecom — exact collision detection for multi-section constant-curvature arms
+
+Usage:
+  cdecom mesh-info FILE [--scale S] [--translate X,Y,Z] [--rotate-rpy R,P,Y]
+      Load a mesh (PLY, OBJ, STL, OFF, Collada, glTF, ...) and print triangles read, zero-area
+      triangles dropped, triangles kept, vertices, whether it is closed, and its bounding box.
+  cdecom check --arm ARM.json --mesh MESHFILE [--scale S] [--translate X,Y,Z] [--rotate-rpy R,P,Y]
+               --configs CONFIGS.csv [--method NAME] [--caps flat|round] [--out OUT.csv]
+      Check every configuration of CONFIGS.csv (header kappa1,s1,phi1,kappa2,...) against the mesh.
+      Writes config,collision,distance,seconds (to OUT.csv, or stdout).
+  cdecom --help | --version
+
+Mesh pose: scale first, then roll-pitch-yaw about fixed x, y, z (radians), then translate (metres).
+Exit status: 0 on success, 2 on bad input (one line on stderr naming the file, element and rule).
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
+    std::fputs(kHelp, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("cdecom %s\n", CDECOM_VERSION);
+    return 0;
+  }
+  const std::string cmd = argv[1];
+  try {
+    if (cmd == "mesh-info") return cdecom::cli::mesh_info(argc, argv);
+    if (cmd == "check") return cdecom::cli::check(argc, argv);
+    throw cdecom::InputError("'" + cmd + "': unknown command (see cdecom --help)");
+  } catch (const cdecom::InputError& e) {
+    std::fprintf(stderr, "cdecom: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cdecom: internal error: %s\n", e.what());
+    return 1;
+  }
+}
