@@ -70,3 +70,8 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/cdecomConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/cdecomConfig.cmake ${PROJECT_BINARY_DIR}/cdecomConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cdecom)
+
+# ---- provenance for every generated table (scripts read build/provenance.json) ----------------
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _cdecom_bt)
+set(CDECOM_PROVENANCE_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_cdecom_bt}}")
+configure_file(cmake/provenance.json.in ${PROJECT_BINARY_DIR}/provenance.json @ONLY)

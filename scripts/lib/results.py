@@ -1,0 +1,86 @@
+"""Shared helpers for every generated table: atomic writes, CSV + Markdown + LaTeX, provenance."""
+import datetime
+import hashlib
+import json
+import os
+import platform
+import subprocess
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def write_atomically(path, text):
+    """Temporary file beside the target, then rename: an interrupted run never leaves half a file."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), prefix=".tmp-")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+
+
+def _cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def provenance(build_dir, datasets=None, extra=None):
+    """The sidecar of a table: git revision, date, machine, compiler, libraries, dataset checksums."""
+    try:
+        rev = subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"], capture_output=True,
+                             text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        rev = "unknown"
+    meta = {
+        "git_revision": rev,
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "cpu_model": _cpu_model(),
+        "cores": os.cpu_count(),
+    }
+    try:
+        with open(os.path.join(build_dir, "provenance.json")) as f:
+            meta.update(json.load(f))
+    except OSError:
+        meta["build"] = "unknown (no provenance.json in %s)" % build_dir
+    if datasets:
+        meta["datasets_sha256"] = {os.path.basename(p): sha256(p) for p in datasets}
+    if extra:
+        meta.update(extra)
+    return meta
+
+
+def sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def _tex_escape(s):
+    return str(s).replace("\\", r"\textbackslash{}").replace("_", r"\_").replace("%", r"\%").replace("&", r"\&").replace("#", r"\#")
+
+
+def write_table(stem, columns, rows, meta, caption):
+    """Writes STEM.csv (source of truth), STEM.md, STEM.tex and STEM.meta.json, each atomically."""
+    csv = ",".join(columns) + "\n" + "".join(",".join(str(v) for v in r) + "\n" for r in rows)
+    md = "| " + " | ".join(columns) + " |\n|" + "---|" * len(columns) + "\n"
+    md += "".join("| " + " | ".join(str(v) for v in r) + " |\n" for r in rows)
+    tex = "\\begin{tabular}{" + "l" * len(columns) + "}\n\\hline\n"
+    tex += " & ".join(_tex_escape(c) for c in columns) + " \\\\\n\\hline\n"
+    tex += "".join(" & ".join(_tex_escape(v) for v in r) + " \\\\\n" for r in rows) + "\\hline\n\\end{tabular}\n"
+    write_atomically(stem + ".csv", csv)
+    write_atomically(stem + ".md", "<!-- generated; do not edit -->\n\n**" + caption + "**\n\n" + md)
+    write_atomically(stem + ".tex", "% generated; do not edit\n" + tex)
+    write_atomically(stem + ".meta.json", json.dumps(dict(meta, caption=caption, columns=columns), indent=2) + "\n")
