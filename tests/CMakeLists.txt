@@ -18,3 +18,7 @@ add_subdirectory(paper)
 if(NOT CDECOM_CORE_ONLY)
   add_subdirectory(io)
 endif()
+
+# find_package(cdecom) after cmake --install gives a working cdecom::core.
+add_test(NAME Install.FindPackageAndLinkCore
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
