@@ -37,7 +37,7 @@ def main():
         info = mesh_info(binary, path)
         size = info["size"].split()
         rows.append([name, description, info["triangles read"], info["zero-area dropped"], info["triangles kept"],
-                     info["vertices"], info["closed"].split()[0], *size])
+                     info["vertices"].split()[0], info["closed"].split()[0], *size])
         paths.append(path)
     stem = os.path.join(results.ROOT, "results", "tables", "datasets")
     results.write_table(stem, columns, rows, results.provenance(build, datasets=paths),

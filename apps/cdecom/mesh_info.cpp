@@ -21,7 +21,7 @@ int mesh_info(int argc, char** argv) {
   std::printf("triangles read:     %zu\n", m.triangles_read);
   std::printf("zero-area dropped:  %zu\n", m.degenerate_dropped);
   std::printf("triangles kept:     %zu\n", m.mesh.triangles.size());
-  std::printf("vertices:           %zu\n", m.mesh.vertices.size());
+  std::printf("vertices:           %zu (coordinates read as 32-bit floats by assimp)\n", m.mesh.vertices.size());
   if (m.non_triangles_ignored) std::printf("points/lines ignored: %zu\n", m.non_triangles_ignored);
   if (t.closed())
     std::printf("closed:             yes (a solid: containment counts)\n");

@@ -5,7 +5,11 @@
 // faces); each mesh of the file is taken once in its own coordinates — node transforms and
 // instancing are NOT applied (a Collada file with several instances of one geometry gives that
 // geometry once); vertices with identical coordinates are welded; zero-area triangles are dropped
-// and counted (they carry no geometry and give NaN normals); the pose is applied last.
+// and counted (they carry no geometry and give NaN normals); the pose is applied last, in double.
+//
+// Precision: Debian's assimp stores coordinates as 32-bit floats (ai_real = float), so a file's
+// coordinates are rounded to float on load (relative error ≤ 6e-8). Every exact answer is exact
+// for the mesh as loaded; give coordinates that floats represent when a test needs them to the bit.
 #include <cstddef>
 #include <string>
 
