@@ -13,6 +13,11 @@ struct SubArcTriangleResult {
   Vec3 on_triangle = Vec3::Zero();
 };
 
+// Inputs: a sub-arc as built by make_subarcs (bend |θℓ| ≤ π/2, ℓ > 0) and the triangle's vertices
+// (any orientation; zero-area triangles are allowed and treated as segments, §4.3).
+// Output: the exact backbone–triangle distance (round-model collision ⇔ distance ≤ arc.w) and a
+// closest pair: on_arc = B(lambda) on the backbone, on_triangle on the closed triangle, with
+// |on_arc − on_triangle| = distance up to rounding. Allocation-free; returns early on a crossing.
 SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0, const Vec3& v1,
                                               const Vec3& v2);
 

@@ -1,0 +1,29 @@
+#pragma once
+// Real roots on [0, 1] of a polynomial in Bernstein form (degree 1..4; the kernel uses 2 and 4),
+// by Descartes' rule of signs with de Casteljau subdivision and Illinois refinement (design note
+// §4.2). Coefficients whose magnitude is below 32u·(sum of |terms| of their formula) are treated
+// as sign-ambiguous; they force subdivision, and an interval whose coefficients are all ambiguous
+// emits {a, (a+b)/2, b} (this covers identically-zero polynomials); so does an interval of width
+// 2^-40 that is still ambiguous. Near-double roots and
+// unresolved clusters are emitted as candidates, so the output is a superset of the roots up to
+// |Δλ| ≤ 2^-50. No heap allocation.
+namespace cdecom {
+
+constexpr int kBernsteinMaxDegree = 4;
+constexpr int kBernsteinMaxRoots = 64;
+
+struct BernsteinRoots {
+  int count = 0;
+  bool truncated = false;  // more candidates than kBernsteinMaxRoots (never seen in practice)
+  double root[kBernsteinMaxRoots];  // increasing, in [0, 1]
+};
+
+// coeff[0..degree]: Bernstein coefficients on [0, 1]. magnitude[0..degree] (≥ 0): the sum of the
+// absolute values of the terms each coefficient was computed from (its rounding-error scale);
+// pass nullptr to use |coeff| itself. Precondition: 1 ≤ degree ≤ kBernsteinMaxDegree.
+void bernstein_roots(const double* coeff, const double* magnitude, int degree, BernsteinRoots& out);
+
+// Value at t of the Bernstein polynomial coeff[0..degree] (de Casteljau).
+double bernstein_eval(const double* coeff, int degree, double t);
+
+}  // namespace cdecom

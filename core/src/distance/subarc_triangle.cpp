@@ -1,0 +1,186 @@
+// Exact distance between a sub-arc backbone and a triangle: the candidate set (A)–(E) of design
+// note §4.1, one Bernstein root routine (§4.2), degenerate cases per §4.3. Every candidate is the
+// distance between an actual arc point and an actual triangle point, so the minimum is exact as
+// long as no critical point is missed (completeness argument of §4.1). No heap allocation.
+#include "cdecom/distance/subarc_triangle.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cdecom/distance/point_subarc.h"
+#include "cdecom/distance/point_triangle.h"
+#include "cdecom/kinematics/stable_functions.h"
+#include "cdecom/math/bernstein_roots.h"
+#include "triangle_normal.h"
+
+namespace cdecom {
+namespace {
+
+constexpr double kUnitRoundoff = 0x1p-53;
+
+// B(λ) = N(λ)/D(λ) (§1 "Sub-arcs"), inlined here because the kernel evaluates it per root.
+inline Vec3 bezier_point(const SubArc& arc, double t) {
+  const double s = 1 - t;
+  const double b0 = s * s, b1 = 2 * arc.omega * t * s, b2 = t * t;
+  return (b0 * arc.B0 + b1 * arc.B1 + b2 * arc.B2) / (b0 + b1 + b2);
+}
+
+// Bézier parameter of the point at arc length σ. The rational parametrisation is stereographic,
+// tan((φ−α)/2) = (2λ−1)·tan(α/2) with α = θℓ/2; written with tanc so κ = 0 gives λ = σ/ℓ.
+inline double lambda_of_sigma(const SubArc& arc, double sigma) {
+  if (!(arc.len > 0)) return 0;
+  const double x = 0.25 * arc.kappa * (2 * sigma - arc.len), y = 0.25 * arc.kappa * arc.len;
+  return std::clamp(0.5 * (1 + (2 * sigma / arc.len - 1) * tanc(x) / tanc(y)), 0.0, 1.0);
+}
+
+inline double abs_dot(const Vec3& a, const Vec3& b) {
+  return std::abs(a.x() * b.x()) + std::abs(a.y() * b.y()) + std::abs(a.z() * b.z());
+}
+
+inline double norm1(const Vec3& a) { return std::abs(a.x()) + std::abs(a.y()) + std::abs(a.z()); }
+
+struct Best {
+  double d = std::numeric_limits<double>::infinity();
+  double lambda = 0;
+  Vec3 on_arc = Vec3::Zero(), on_triangle = Vec3::Zero();
+
+  void offer(double dist, double lam, const Vec3& x, const Vec3& y) {
+    if (dist < d) d = dist, lambda = lam, on_arc = x, on_triangle = y;
+  }
+};
+
+// Lower bound on the distance from the sub-arc to a point set at distance dist_m from the chord
+// midpoint M: the arc lies in the ball (M, ρ) for bends ≤ π (§4.5 "Sub-arc sphere").
+inline bool cannot_improve(double dist_m, double rho, double best) { return dist_m - rho > best; }
+
+double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - a - t * ab).norm();
+}
+
+}  // namespace
+
+SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0, const Vec3& v1,
+                                              const Vec3& v2) {
+  const Vec3* V[3] = {&v0, &v1, &v2};
+  const double w = arc.omega;
+  const Vec3 M = 0.5 * (arc.B0 + arc.B2);
+  const double rho = 0.5 * (arc.B2 - arc.B0).norm();
+
+  Best best;
+
+  // (C) Arc endpoints against the triangle (point–segment for zero-area triangles, §4.3).
+  {
+    const Vec3 q0 = closest_point_triangle(arc.B0, v0, v1, v2);
+    best.offer((arc.B0 - q0).norm(), 0.0, arc.B0, q0);
+    const Vec3 q2 = closest_point_triangle(arc.B2, v0, v1, v2);
+    best.offer((arc.B2 - q2).norm(), 1.0, arc.B2, q2);
+  }
+
+  // Triangle plane; zero-area triangles (area < 64u·diam², §4.3) skip (A) and (B).
+  const Vec3 e01 = v1 - v0, e02 = v2 - v0, e12 = v2 - v1;
+  const Vec3 nn = detail::stable_triangle_normal(v0, v1, v2);
+  const double area2 = nn.norm();
+  const double diam2 = std::max({e01.squaredNorm(), e02.squaredNorm(), e12.squaredNorm()});
+  const Vec3 tau[3] = {w * (arc.B1 - arc.B0), 0.5 * (arc.B2 - arc.B0), w * (arc.B2 - arc.B1)};
+
+  if (area2 > 128 * kUnitRoundoff * diam2) {
+    const Vec3 n = nn / area2;
+    // Plain barycentric signs (§4.2): a misclassification next to an edge is covered by (E).
+    const auto inside = [&](const Vec3& x) {
+      return n.dot(e01.cross(x - v0)) >= 0 && n.dot(e12.cross(x - v1)) >= 0 &&
+             n.dot((v0 - v2).cross(x - v2)) >= 0;
+    };
+    const Vec3 d[3] = {arc.B0 - v0, arc.B1 - v0, arc.B2 - v0};
+    const double h[3] = {n.dot(d[0]), n.dot(d[1]), n.dot(d[2])};
+
+    // (A) Crossing: roots of the height numerator H with coefficients (h0, ωh1, h2).
+    const bool one_side = (h[0] > 0 && h[1] > 0 && h[2] > 0) || (h[0] < 0 && h[1] < 0 && h[2] < 0);
+    if (!one_side) {
+      const double c[3] = {h[0], w * h[1], h[2]};
+      const double m[3] = {abs_dot(n, d[0]), w * abs_dot(n, d[1]), abs_dot(n, d[2])};
+      BernsteinRoots roots;
+      bernstein_roots(c, m, 2, roots);
+      for (int k = 0; k < roots.count; ++k) {
+        const Vec3 x = bezier_point(arc, roots.root[k]);
+        const double eta = n.dot(x - v0);
+        const Vec3 f = x - eta * n;
+        if (!inside(f)) continue;
+        // A height at rounding level is a crossing: exact answer 0, nothing can be smaller.
+        if (std::abs(eta) <= 64 * kUnitRoundoff * (norm1(x) + norm1(v0))) {
+          SubArcTriangleResult r;
+          r.distance = 0;
+          r.lambda = roots.root[k];
+          r.on_arc = x;
+          r.on_triangle = f;
+          return r;
+        }
+        best.offer(std::abs(eta), roots.root[k], x, f);
+      }
+    }
+
+    // (B) Tangent parallel to the plane with the foot inside T. On one side of the plane every
+    // height is a convex combination of h0, h1, h2, so min|h_k| bounds these candidates.
+    const double hmin = std::min({std::abs(h[0]), std::abs(h[1]), std::abs(h[2])});
+    if (!(one_side && hmin > best.d)) {
+      const double c[3] = {n.dot(tau[0]), n.dot(tau[1]), n.dot(tau[2])};
+      const double m[3] = {abs_dot(n, tau[0]), abs_dot(n, tau[1]), abs_dot(n, tau[2])};
+      BernsteinRoots roots;
+      bernstein_roots(c, m, 2, roots);
+      for (int k = 0; k < roots.count; ++k) {
+        const Vec3 x = bezier_point(arc, roots.root[k]);
+        const double eta = n.dot(x - v0);
+        const Vec3 f = x - eta * n;
+        if (inside(f)) best.offer(std::abs(eta), roots.root[k], x, f);
+      }
+    }
+  }
+
+  // (D) Triangle vertices against the arc (interior and ends), §2 formula.
+  for (const Vec3* v : V) {
+    if (cannot_improve((*v - M).norm(), rho, best.d)) continue;
+    const PointSubArcResult p = distance_point_subarc(*v, arc);
+    if (p.distance < best.d) best.offer(p.distance, lambda_of_sigma(arc, p.sigma), p.on_arc, *v);
+  }
+
+  // (E) Edge interiors against the arc interior: the Bernstein quartic G = M·T̃.
+  const double t1[3] = {norm1(tau[0]), norm1(tau[1]), norm1(tau[2])};
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& a = *V[i];
+    const Vec3& b = *V[(i + 1) % 3];
+    const Vec3 e = b - a;
+    const double ee = e.squaredNorm();
+    if (!(ee > 0)) continue;  // a point edge is a vertex, covered by (D)
+    if (cannot_improve(distance_point_segment(M, a, b), rho, best.d)) continue;
+    const Vec3 P[3] = {arc.B0 - a, arc.B1 - a, arc.B2 - a};
+    const auto project = [&](const Vec3& v) { return Vec3(v - (e.dot(v) / ee) * e); };
+    const Vec3 m0 = project(P[0]), m1 = w * project(P[1]), m2 = project(P[2]);
+    const double g[5] = {m0.dot(tau[0]), 0.5 * (m0.dot(tau[1]) + m1.dot(tau[0])),
+                         (m0.dot(tau[2]) + 4 * m1.dot(tau[1]) + m2.dot(tau[0])) / 6,
+                         0.5 * (m1.dot(tau[2]) + m2.dot(tau[1])), m2.dot(tau[2])};
+    // Error scale: Π(B_k − Va) errs relative to |B_k − Va|, not to its (possibly tiny) result.
+    const double mu[3] = {norm1(P[0]), w * norm1(P[1]), norm1(P[2])};
+    const double mg[5] = {mu[0] * t1[0], 0.5 * (mu[0] * t1[1] + mu[1] * t1[0]),
+                          (mu[0] * t1[2] + 4 * mu[1] * t1[1] + mu[2] * t1[0]) / 6,
+                          0.5 * (mu[1] * t1[2] + mu[2] * t1[1]), mu[2] * t1[2]};
+    BernsteinRoots roots;
+    bernstein_roots(g, mg, 4, roots);
+    for (int k = 0; k < roots.count; ++k) {
+      const Vec3 x = bezier_point(arc, roots.root[k]);
+      const double t = std::clamp(e.dot(x - a) / ee, 0.0, 1.0);
+      const Vec3 y = a + t * e;
+      best.offer((x - y).norm(), roots.root[k], x, y);
+    }
+  }
+
+  SubArcTriangleResult r;
+  r.distance = best.d;
+  r.lambda = best.lambda;
+  r.on_arc = best.on_arc;
+  r.on_triangle = best.on_triangle;
+  return r;
+}
+
+}  // namespace cdecom

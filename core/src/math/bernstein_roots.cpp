@@ -1,0 +1,183 @@
+// Bernstein root isolation on [0, 1] (design note §4.2): Descartes' rule for Bernstein form,
+// de Casteljau subdivision to depth 50, Illinois refinement to |Δλ| ≤ 2^-50.
+#include "cdecom/math/bernstein_roots.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cdecom {
+namespace {
+
+constexpr double kUnitRoundoff = 0x1p-53;
+constexpr double kAmbiguity = 32 * kUnitRoundoff;  // §4.2 ε_c = 32u·Σ|terms|
+constexpr int kMaxDepth = 50;
+constexpr double kRootTol = 0x1p-50;
+
+// Subdivision forced only by sign-ambiguous coefficients stops here and emits {a, mid, b}: below
+// this width the interval lies in the noise zone of a (near-)multiple root, and going on to depth
+// 50 would only emit one candidate per level along the zone's boundary.
+constexpr int kMaxAmbiguousDepth = 40;
+// Candidates closer than this are duplicates (shared interval ends).
+constexpr double kMergeTol = 0x1p-50;
+
+// Coefficients of one sub-interval, with their error magnitudes carried through subdivision.
+template <int D>
+struct Poly {
+  double c[D + 1];
+  double m[D + 1];
+  double extra = 0;  // rounding accumulated by the subdivisions themselves (absolute)
+};
+
+void emit(BernsteinRoots& out, double x) {
+  if (out.count > 0 && x - out.root[out.count - 1] <= kMergeTol) return;  // shared interval end
+  if (out.count == kBernsteinMaxRoots) {
+    out.truncated = true;
+    return;
+  }
+  out.root[out.count++] = x;
+}
+
+template <int D>
+inline double eval(const double* coeff, double t) {
+  double c[D + 1];
+  for (int k = 0; k <= D; ++k) c[k] = coeff[k];
+  const double s = 1 - t;
+  for (int r = 1; r <= D; ++r)
+    for (int k = 0; k <= D - r; ++k) c[k] = s * c[k] + t * c[k + 1];
+  return c[0];
+}
+
+// Split p on [0,1] at 1/2 into left and right halves (de Casteljau).
+template <int D>
+void split(const Poly<D>& p, Poly<D>& left, Poly<D>& right) {
+  // Each averaging pass errs by ≤ u·|value|; errors already present are only averaged.
+  double c[D + 1], m[D + 1], cmax = 0;
+  for (int k = 0; k <= D; ++k) c[k] = p.c[k], m[k] = p.m[k], cmax = std::max(cmax, std::abs(c[k]));
+  left.extra = right.extra = p.extra + D * kUnitRoundoff * cmax;
+  left.c[0] = c[0], left.m[0] = m[0];
+  right.c[D] = c[D], right.m[D] = m[D];
+  for (int r = 1; r <= D; ++r) {
+    for (int k = 0; k <= D - r; ++k) {
+      c[k] = 0.5 * (c[k] + c[k + 1]);
+      m[k] = 0.5 * (m[k] + m[k + 1]);
+    }
+    left.c[r] = c[0], left.m[r] = m[0];
+    right.c[D - r] = c[D - r], right.m[D - r] = m[D - r];
+  }
+}
+
+// Exactly one simple root between f(0) = c_0 and f(1) = c_D of opposite signs: Illinois
+// (modified regula falsi), with a bisection step whenever two steps fail to halve the bracket.
+template <int D>
+double refine(const Poly<D>& p, double a, double b) {
+  double lo = 0, hi = 1, flo = p.c[0], fhi = p.c[D];
+  const double tol = kRootTol / (b - a);  // in the local parameter
+  int side = 0;
+  double width_before = 1;
+  for (int it = 0; it < 200 && hi - lo > tol; ++it) {
+    double x = (lo * fhi - hi * flo) / (fhi - flo);
+    if (it % 2 == 1) {
+      if (hi - lo > 0.5 * width_before) x = 0.5 * (lo + hi), side = 0;  // slow: bisect
+      width_before = hi - lo;
+    }
+    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+    const double fx = eval<D>(p.c, x);
+    if (fx == 0) return a + x * (b - a);
+    if ((fx < 0) == (flo < 0)) {
+      lo = x, flo = fx;
+      if (side == -1) fhi *= 0.5;  // Illinois: halve the value at the stale end
+      side = -1;
+    } else {
+      hi = x, fhi = fx;
+      if (side == 1) flo *= 0.5;
+      side = 1;
+    }
+  }
+  return a + 0.5 * (lo + hi) * (b - a);
+}
+
+template <int D>
+void isolate(const Poly<D>& p, double a, double b, int depth, BernsteinRoots& out) {
+  bool amb[D + 1];
+  int n_amb = 0;
+  for (int k = 0; k <= D; ++k) {
+    amb[k] = std::abs(p.c[k]) <= kAmbiguity * p.m[k] + p.extra;
+    n_amb += amb[k];
+  }
+  if (n_amb == D + 1) {  // indistinguishable from zero on the whole interval (§4.2)
+    emit(out, a);
+    emit(out, 0.5 * (a + b));
+    emit(out, b);
+    return;
+  }
+  // An ambiguous end coefficient is the polynomial's value there: the end is a candidate. It is
+  // then left out of the sign count, since any root it hides lies where |p| is at noise level
+  // (interpretation of §4.2; it avoids subdividing to depth 50 at roots on split points).
+  if (amb[0]) emit(out, a);
+  bool interior_amb = false;
+  for (int k = 1; k < D; ++k) interior_amb |= amb[k];
+  int variations = 0, last = 0;
+  for (int k = 0; k <= D; ++k) {
+    if (amb[k]) continue;
+    const int s = p.c[k] > 0 ? 1 : -1;
+    if (last != 0 && s != last) ++variations;
+    last = s;
+  }
+  if (!interior_amb && variations == 0) {
+    if (amb[D]) emit(out, b);
+    return;
+  }
+  if (n_amb == 0 && variations == 1) {  // exactly one root, bracketed by c_0 and c_D
+    emit(out, refine<D>(p, a, b));
+    return;
+  }
+  const double mid = 0.5 * (a + b);
+  const bool stop_ambiguous = n_amb > 0 && depth >= kMaxAmbiguousDepth;
+  if (stop_ambiguous) {
+    emit(out, a);
+    emit(out, mid);
+  } else if (depth >= kMaxDepth) {
+    emit(out, mid);
+  } else {
+    Poly<D> left, right;
+    split<D>(p, left, right);
+    isolate<D>(left, a, mid, depth + 1, out);
+    isolate<D>(right, mid, b, depth + 1, out);
+  }
+  if (amb[D] || stop_ambiguous) emit(out, b);
+}
+
+template <int D>
+void roots_of_degree(const double* coeff, const double* magnitude, BernsteinRoots& out) {
+  Poly<D> p;
+  for (int k = 0; k <= D; ++k) {
+    p.c[k] = coeff[k];
+    p.m[k] = magnitude ? magnitude[k] : std::abs(coeff[k]);
+  }
+  isolate<D>(p, 0.0, 1.0, 0, out);
+}
+
+}  // namespace
+
+double bernstein_eval(const double* coeff, int degree, double t) {
+  switch (degree) {
+    case 0: return coeff[0];
+    case 1: return eval<1>(coeff, t);
+    case 2: return eval<2>(coeff, t);
+    case 3: return eval<3>(coeff, t);
+    default: return eval<4>(coeff, t);
+  }
+}
+
+void bernstein_roots(const double* coeff, const double* magnitude, int degree, BernsteinRoots& out) {
+  out.count = 0;
+  out.truncated = false;
+  switch (degree) {
+    case 1: roots_of_degree<1>(coeff, magnitude, out); break;
+    case 2: roots_of_degree<2>(coeff, magnitude, out); break;
+    case 3: roots_of_degree<3>(coeff, magnitude, out); break;
+    default: roots_of_degree<4>(coeff, magnitude, out); break;
+  }
+}
+
+}  // namespace cdecom
