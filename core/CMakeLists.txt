@@ -10,3 +10,6 @@ target_include_directories(cdecom_core PUBLIC
 target_link_libraries(cdecom_core PUBLIC Eigen3::Eigen)
 target_compile_features(cdecom_core PUBLIC cxx_std_17)
 cdecom_warnings(cdecom_core)
+# Batch queries run on std::thread.
+find_package(Threads REQUIRED)
+target_link_libraries(cdecom_core PUBLIC Threads::Threads)

@@ -17,6 +17,7 @@ add_subdirectory(core)
 add_subdirectory(paper)
 if(NOT CDECOM_CORE_ONLY)
   add_subdirectory(io)
+  add_subdirectory(baselines)
 endif()
 
 # find_package(cdecom) after cmake --install gives a working cdecom::core.

@@ -5,5 +5,6 @@ namespace cdecom::cli {
 
 int mesh_info(int argc, char** argv);
 int check(int argc, char** argv);
+int validate(int argc, char** argv);
 
 }  // namespace cdecom::cli

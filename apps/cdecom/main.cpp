@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "mesh-info") return cdecom::cli::mesh_info(argc, argv);
     if (cmd == "check") return cdecom::cli::check(argc, argv);
+    if (cmd == "validate") return cdecom::cli::validate(argc, argv);
     throw cdecom::InputError("'" + cmd + "': unknown command (see cdecom --help)");
   } catch (const cdecom::InputError& e) {
     std::fprintf(stderr, "cdecom: error: %s\n", e.what());

@@ -2,3 +2,7 @@ cdecom_add_test(test_mesh_loader SOURCES test_mesh_loader.cpp LIBS cdecom::io as
 cdecom_add_test(test_arm_and_configs SOURCES test_arm_and_configs.cpp LIBS cdecom::io)
 cdecom_add_test(test_cli SOURCES test_cli.cpp LIBS cdecom::io)
 add_dependencies(test_cli cdecom)
+cdecom_add_test(test_check SOURCES test_check.cpp LIBS cdecom::io)
+add_dependencies(test_check cdecom)
+cdecom_add_test(test_scenes SOURCES test_scenes.cpp LIBS cdecom::io)
+target_compile_definitions(test_scenes PRIVATE CDECOM_DATASETS="${PROJECT_SOURCE_DIR}/datasets")

@@ -1,0 +1,34 @@
+#pragma once
+// The one seam every collision method sits behind (architecture.md "The method interface"): the
+// harness, the CLI and the tests use exact, paper and every baseline the same way.
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cdecom/arm.h"
+#include "cdecom/mesh/triangle_mesh.h"
+
+namespace cdecom {
+
+class Method {
+ public:
+  virtual ~Method() = default;
+  // The method's name as given to --method, with its resolution (e.g. "fcl-mesh:2000").
+  virtual std::string name() const = 0;
+  // Once per object: the mesh in world coordinates (pose applied), with whether it is closed.
+  virtual void prepare(const TriangleMesh& object) = 0;
+  // Once per arm configuration: kinematics for exact methods; tessellation + build for meshes.
+  virtual void set_configuration(const Arm& arm) = 0;
+  virtual bool collide() = 0;
+  // Separation (0 when colliding) where the method has one.
+  virtual std::optional<double> distance() = 0;
+  virtual std::size_t model_bytes() const = 0;   // what it stores of the arm configuration
+  virtual std::size_t object_bytes() const = 0;  // what it stores of the object
+};
+
+// Makes a method from its --method name ("exact", "paper", ...). Throws InputError for an unknown
+// name or an invalid resolution, listing the known methods.
+std::unique_ptr<Method> make_method(const std::string& spec, CapModel caps);
+
+}  // namespace cdecom

@@ -1,0 +1,25 @@
+#pragma once
+#include "cdecom/methods/method.h"
+#include "cdecom/query/arm_mesh.h"
+
+namespace cdecom {
+
+class ExactMethod final : public Method {
+ public:
+  ExactMethod(CapModel caps, Traversal traversal);
+  std::string name() const override;
+  void prepare(const TriangleMesh& object) override;
+  void set_configuration(const Arm& arm) override;
+  bool collide() override;
+  std::optional<double> distance() override;
+  std::size_t model_bytes() const override;
+  std::size_t object_bytes() const override;
+
+ private:
+  CapModel caps_;
+  QueryOptions options_;
+  ExactObject object_;
+  PreparedArm arm_;
+};
+
+}  // namespace cdecom

@@ -1,0 +1,15 @@
+#include "method_factories.h"
+#include "fcl_capsules_method.h"
+#include "fcl_mesh_method.h"
+#include "bullet_gimpact_method.h"
+#include "ode_opcode_method.h"
+#include "cgal_points_method.h"
+
+namespace cdecom {
+
+// Baseline families add their factory here (one line each) as they land.
+std::vector<MethodFactory> method_factories() { return {make_fcl_mesh_method, make_fcl_capsules_method, make_bullet_gimpact_method, make_ode_opcode_method, make_cgal_points_method}; }
+
+std::vector<std::string> baseline_method_names() { return {"fcl-mesh:N", "fcl-capsules:K", "bullet-gimpact:N", "ode-opcode:N", "cgal-points:N"}; }
+
+}  // namespace cdecom

@@ -1,0 +1,161 @@
+// Google Benchmark timings of the exact core (issue targets: boolean ≤ 10 µs teapot / 20 µs bunny,
+// distance ≤ 50 µs, batch ≥ 100,000 configurations/s, kernel ≤ 0.5 µs). Each benchmark walks a
+// fixed, seeded set of random configurations in a scene placed so that about half collide, so
+// every iteration is a different configuration (single-shot, as a planner sees it). The counter
+// median_us is the median over configurations; the reported time is their mean.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cdecom/distance/subarc_triangle.h"
+#include "cdecom/io/random_configurations.h"
+#include "cdecom/io/scene.h"
+#include "cdecom/query/arm_mesh.h"
+#include "cdecom/query/batch.h"
+
+using namespace cdecom;
+
+namespace {
+
+struct Fixture {
+  Scene scene;
+  ExactObject object;
+  std::vector<Arm> arms;
+  std::vector<PreparedArm> prepared[2];  // flat, round
+  double colliding_fraction = 0;
+};
+
+const Fixture& fixture(const std::string& name) {
+  static std::map<std::string, Fixture> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Fixture f;
+  f.scene = load_scene(std::string(CDECOM_DATASETS) + "/scenes/" + name + ".json");
+  f.object = prepare_object(f.scene.object);
+  f.arms = random_configurations(f.scene.arm, 2000, 2012);
+  for (int c = 0; c < 2; ++c)
+    for (const Arm& a : f.arms) f.prepared[c].push_back(prepare_arm(a, c == 0 ? CapModel::flat : CapModel::round));
+  int hits = 0;
+  for (const PreparedArm& a : f.prepared[0]) hits += collide(a, f.object);
+  f.colliding_fraction = static_cast<double>(hits) / f.arms.size();
+  return cache.emplace(name, std::move(f)).first->second;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+enum class Query { collide, distance };
+
+// single_shot: prepare_arm (validation + kinematics + bounds) and the query per configuration;
+// otherwise the arm is prepared beforehand and only the query is timed.
+void run(benchmark::State& state, const std::string& scene, Query query, CapModel caps, Traversal traversal,
+         bool single_shot) {
+  const Fixture& f = fixture(scene);
+  const int c = caps == CapModel::flat ? 0 : 1;
+  QueryOptions options;
+  options.traversal = traversal;
+  std::vector<double> us;
+  us.reserve(1 << 16);
+  PreparedArm scratch;
+  std::size_t k = 0, collisions = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ % f.arms.size();
+    const auto t0 = std::chrono::steady_clock::now();
+    const PreparedArm* arm = &f.prepared[c][i];
+    if (single_shot) {
+      prepare_arm(f.arms[i], caps, scratch);
+      arm = &scratch;
+    }
+    bool hit;
+    if (query == Query::collide) {
+      hit = collide(*arm, f.object, options);
+    } else {
+      const ArmMeshDistance d = distance(*arm, f.object, options);
+      benchmark::DoNotOptimize(d.distance);
+      hit = d.collision;
+    }
+    benchmark::DoNotOptimize(hit);
+    collisions += hit;
+    if (us.size() < us.capacity())
+      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  state.counters["median_us"] = median(us);
+  state.counters["collide_frac"] = static_cast<double>(collisions) / std::max<std::size_t>(k, 1);
+  state.counters["triangles"] = static_cast<double>(f.object.mesh.triangles.size());
+  state.counters["object_bytes"] = static_cast<double>(f.object.bytes());
+  state.counters["arm_bytes"] = static_cast<double>(f.prepared[c][0].bytes());
+}
+
+void register_all() {
+  for (const std::string scene : {"teapot", "bunny", "sphere"}) {
+    for (const CapModel caps : {CapModel::flat, CapModel::round}) {
+      const std::string cm = caps == CapModel::flat ? "flat" : "round";
+      for (const Traversal tr : {Traversal::bvh, Traversal::brute_force}) {
+        const std::string t = tr == Traversal::bvh ? "bvh" : "nobvh";
+        benchmark::RegisterBenchmark(("Exact/collide/" + scene + "/" + cm + "/" + t + "/single_shot").c_str(),
+                                     [=](benchmark::State& s) { run(s, scene, Query::collide, caps, tr, true); });
+        benchmark::RegisterBenchmark(("Exact/collide/" + scene + "/" + cm + "/" + t + "/query_only").c_str(),
+                                     [=](benchmark::State& s) { run(s, scene, Query::collide, caps, tr, false); });
+        benchmark::RegisterBenchmark(("Exact/distance/" + scene + "/" + cm + "/" + t + "/single_shot").c_str(),
+                                     [=](benchmark::State& s) { run(s, scene, Query::distance, caps, tr, true); });
+      }
+    }
+  }
+}
+
+// Batch throughput: all 2,000 configurations against the teapot over all cores.
+void BM_Batch(benchmark::State& state, const std::string& scene, unsigned threads) {
+  const Fixture& f = fixture(scene);
+  for (auto _ : state) {
+    auto hits = collide_batch(f.arms, CapModel::flat, f.object, {}, threads);
+    benchmark::DoNotOptimize(hits.data());
+  }
+  state.counters["configs_per_s"] =
+      benchmark::Counter(static_cast<double>(f.arms.size()) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_Batch, teapot_all_cores, std::string("teapot"), 0u)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, teapot_one_core, std::string("teapot"), 1u)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Batch, bunny_all_cores, std::string("bunny"), 0u)->UseRealTime();
+
+// The kernel alone: random (sub-arc, triangle) pairs near the arc, like the pairs the BVH lets through.
+void BM_Kernel(benchmark::State& state) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<SubArc> arcs;
+  std::vector<std::array<Vec3, 3>> tris;
+  for (int i = 0; i < 4096; ++i) {
+    Arm arm;
+    arm.sections = {{8 * u(rng), 0.3, 3 * u(rng), 0.04}};
+    std::vector<SubArc> a = make_subarcs(arm, forward_kinematics(arm));
+    arcs.push_back(a[0]);
+    const Vec3 c = a[0].point(0.5 + 0.5 * u(rng)) + 0.08 * Vec3(u(rng), u(rng), u(rng));
+    tris.push_back({c + 0.05 * Vec3(u(rng), u(rng), u(rng)), c + 0.05 * Vec3(u(rng), u(rng), u(rng)),
+                    c + 0.05 * Vec3(u(rng), u(rng), u(rng))});
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ & 4095;
+    const SubArcTriangleResult r = distance_subarc_triangle(arcs[i], tris[i][0], tris[i][1], tris[i][2]);
+    benchmark::DoNotOptimize(r.distance);
+  }
+}
+BENCHMARK(BM_Kernel);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,38 @@
+#pragma once
+// Tight bounding volumes of the arm, rebuilt per configuration (design note §4.5): sub-arc
+// spheres and the exact AABB of a section's backbone.
+#include "cdecom/arm.h"
+#include "cdecom/kinematics/subarc.h"
+#include "cdecom/types.h"
+
+namespace cdecom {
+
+struct Sphere {
+  Vec3 centre = Vec3::Zero();
+  double radius = 0;
+};
+
+// Minimal sphere of the sub-arc backbone (|θℓ| ≤ π/2): centre (B0+B2)/2, radius |B2−B0|/2.
+// Add w for the tube.
+Sphere subarc_sphere(const SubArc& arc);
+
+// The same for `pieces` equal arc-length pieces of the sub-arc, for finer culling only;
+// out must hold `pieces` spheres. Radii carry a slack of 1e-15 (relative) against rounding.
+void subarc_piece_spheres(const SubArc& arc, int pieces, Sphere* out);
+
+// A piece of backbone lies within `radius` of the segment [a, b], its chord: the sagitta
+// (1 − cos(θ/2))/|κ|, exact for bends ≤ π, written without 1/κ; plus a relative slack of 1e-15.
+struct Capsule {
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+  double radius = 0;
+};
+
+// Chord capsules of `pieces` equal arc-length pieces of the sub-arc (same pieces as the spheres).
+void subarc_piece_capsules(const SubArc& arc, int pieces, Capsule* out);
+
+// Exact AABB of the backbone of a section with start frame F (extremes at the ends and where a
+// tangent component vanishes, §4.5). Inflating by w gives the exact AABB of the round solid and
+// a conservative one of the flat solid.
+Eigen::AlignedBox3d section_backbone_box(const Frame& F, const Section& sec);
+
+}  // namespace cdecom

@@ -1,0 +1,31 @@
+#pragma once
+// Distance between a closed disc and a closed triangle, for the exact flat-cap clearance
+// (design note §4.4 "Flat clearance"): 0 if an edge of T crosses the disc, else the minimum of the
+// vertex–disc distances δ_D and the kernel §4.1 applied to the rim as 4 quarter-arcs.
+#include <array>
+
+#include "cdecom/distance/point_disc.h"
+#include "cdecom/kinematics/subarc.h"
+
+namespace cdecom {
+
+struct DiscTriangleResult {
+  double distance = 0;
+  Vec3 on_disc = Vec3::Zero();
+  Vec3 on_triangle = Vec3::Zero();
+};
+
+// The rim of the disc as 4 exact quarter-circle sub-arcs (κ = 1/w, ω = cos(π/4)).
+// Precondition: unit normal, radius > 0.
+std::array<SubArc, 4> disc_rim(const Disc& disc);
+
+// rim must be disc_rim(disc); passing it lets callers build it once per configuration.
+DiscTriangleResult distance_disc_triangle(const Disc& disc, const std::array<SubArc, 4>& rim,
+                                          const Vec3& v0, const Vec3& v1, const Vec3& v2);
+
+inline DiscTriangleResult distance_disc_triangle(const Disc& disc, const Vec3& v0, const Vec3& v1,
+                                                 const Vec3& v2) {
+  return distance_disc_triangle(disc, disc_rim(disc), v0, v1, v2);
+}
+
+}  // namespace cdecom

@@ -1,0 +1,73 @@
+// Arm bounding volumes (design note §4.5).
+#include "cdecom/bvh/arm_bounds.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cdecom/kinematics/forward.h"
+#include "cdecom/kinematics/stable_functions.h"
+
+namespace cdecom {
+
+Sphere subarc_sphere(const SubArc& arc) {
+  Sphere s;
+  s.centre = 0.5 * (arc.B0 + arc.B2);
+  s.radius = 0.5 * (arc.B2 - arc.B0).norm() * (1 + 1e-15) + 1e-15 * s.centre.cwiseAbs().maxCoeff();
+  return s;
+}
+
+void subarc_piece_spheres(const SubArc& arc, int pieces, Sphere* out) {
+  if (pieces <= 1) {
+    out[0] = subarc_sphere(arc);
+    return;
+  }
+  // Piece k spans arc length [kℓ/P, (k+1)ℓ/P]; the chord-midpoint sphere is minimal for any
+  // bend ≤ π, so it bounds the piece.
+  const double step = arc.len / pieces;
+  Vec3 a = arc.B0;
+  for (int k = 0; k < pieces; ++k) {
+    const Vec3 b = k + 1 == pieces ? arc.B2 : backbone_point(arc.f0, arc.kappa, (k + 1) * step);
+    out[k].centre = 0.5 * (a + b);
+    out[k].radius = 0.5 * (b - a).norm() * (1 + 1e-15) + 1e-15 * out[k].centre.cwiseAbs().maxCoeff();
+    a = b;
+  }
+}
+
+void subarc_piece_capsules(const SubArc& arc, int pieces, Capsule* out) {
+  const int n = std::max(1, pieces);
+  const double step = arc.len / n;
+  // Sagitta (1 − cos(κL/2))/|κ| = (L/2)|sin(κL/4)| sinc(κL/4): no cancellation, no 1/κ.
+  const double q = 0.25 * arc.kappa * step;
+  const double sag = 0.5 * step * std::abs(std::sin(q)) * sinc(q);
+  Vec3 a = arc.B0;
+  for (int k = 0; k < n; ++k) {
+    const Vec3 b = k + 1 == n ? arc.B2 : backbone_point(arc.f0, arc.kappa, (k + 1) * step);
+    out[k].a = a;
+    out[k].b = b;
+    out[k].radius = sag * (1 + 1e-12) + 1e-15 * (a.cwiseAbs().maxCoeff() + step);
+    a = b;
+  }
+}
+
+Eigen::AlignedBox3d section_backbone_box(const Frame& F, const Section& sec) {
+  Eigen::AlignedBox3d box;
+  box.extend(F.translation());
+  box.extend(backbone_point(F, sec.kappa, sec.s));
+  const double theta = sec.kappa * sec.s;
+  if (theta == 0) return box;
+  const double lo = std::min(0.0, theta), hi = std::max(0.0, theta);
+  const double pi = std::acos(-1.0);
+  const Vec3 x = F.linear().col(0), z = F.linear().col(2);
+  for (int k = 0; k < 3; ++k) {
+    // The k-th tangent component −sinθ x_k + cosθ z_k vanishes at θ* = atan2(z_k, x_k) + mπ.
+    const double base = std::atan2(z[k], x[k]);
+    const double m0 = std::floor((lo - base) / pi), m1 = std::ceil((hi - base) / pi);
+    for (double m = m0; m <= m1; m += 1) {
+      const double t = base + m * pi;
+      if (t > lo && t < hi) box.extend(backbone_point(F, sec.kappa, t / sec.kappa));
+    }
+  }
+  return box;
+}
+
+}  // namespace cdecom

@@ -1,0 +1,405 @@
+// Whole-arm queries (design note §4.4 collision tests, §4.5 traversal, §5 containment).
+//
+// Per (section, triangle) the exact tests are: round, min_j dist(Γ_j, T) ≤ w; flat, by (I1),
+// min_j dist(Γ_j, T ∩ W_j) ≤ w, and for the clearance also the two end discs (§4.4 "Flat
+// clearance"). Every pruning test is a lower bound compared against w + ε (boolean) or the best
+// clearance so far (distance), so the BVH answers equal the brute-force ones.
+#include "cdecom/query/arm_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <utility>
+
+#include "cdecom/clip/wedge_triangle.h"
+#include "cdecom/distance/disc_triangle.h"
+#include "cdecom/distance/point_solid.h"
+#include "cdecom/distance/point_subarc.h"
+#include "cdecom/distance/point_triangle.h"
+#include "cdecom/distance/segment_triangle.h"
+#include "cdecom/distance/subarc_triangle.h"
+#include "cdecom/kinematics/forward.h"
+#include "cdecom/mesh/topology.h"
+#include "cdecom/query/point_in_mesh.h"
+
+namespace cdecom {
+
+ExactObject prepare_object(TriangleMesh mesh) {
+  ExactObject o;
+  o.closed = analyze_topology(mesh).closed();
+  for (const Vec3& v : mesh.vertices) o.max_abs_coord = std::max(o.max_abs_coord, v.cwiseAbs().maxCoeff());
+  o.bvh = ObjectBVH(mesh);
+  o.mesh = std::move(mesh);
+  return o;
+}
+
+std::size_t PreparedArm::bytes() const {
+  return sizeof(*this) + arcs.capacity() * sizeof(SubArc) + sections.capacity() * sizeof(SectionData) +
+         (pieces.capacity() + arc_spheres.capacity()) * sizeof(Sphere) + capsules.capacity() * sizeof(Capsule);
+}
+
+void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
+  validate_arm(arm, caps);
+  out.caps = caps;
+  out.arcs.clear();
+  out.sections.clear();
+  out.pieces.clear();
+  out.capsules.clear();
+  out.arc_spheres.clear();
+  const ArmFrames frames = forward_kinematics(arm);
+  double max_w = 0, length = 0;
+  for (std::size_t i = 0; i < arm.sections.size(); ++i) {
+    const Section& sec = arm.sections[i];
+    PreparedArm::SectionData d;
+    d.first_arc = static_cast<int>(out.arcs.size());
+    append_subarcs(frames.start[i], sec, static_cast<int>(i), out.arcs);
+    d.arc_count = static_cast<int>(out.arcs.size()) - d.first_arc;
+    d.w = sec.w;
+    d.backbone_box = section_backbone_box(frames.start[i], sec);
+    d.start = start_disc(out.arcs[d.first_arc]);
+    d.end = end_disc(out.arcs.back());
+    out.sections.push_back(d);
+    max_w = std::max(max_w, sec.w);
+    length += sec.s;
+  }
+  out.pieces.resize(out.arcs.size() * PreparedArm::kPiecesPerArc);
+  out.capsules.resize(out.pieces.size());
+  out.arc_spheres.resize(out.arcs.size());
+  for (std::size_t a = 0; a < out.arcs.size(); ++a) {
+    out.arc_spheres[a] = subarc_sphere(out.arcs[a]);
+    // Piece spheres from the capsules' chords (one backbone evaluation per piece boundary).
+    Capsule* caps_a = &out.capsules[a * PreparedArm::kPiecesPerArc];
+    subarc_piece_capsules(out.arcs[a], PreparedArm::kPiecesPerArc, caps_a);
+    for (int k = 0; k < PreparedArm::kPiecesPerArc; ++k) {
+      Sphere& sp = out.pieces[a * PreparedArm::kPiecesPerArc + static_cast<std::size_t>(k)];
+      sp.centre = 0.5 * (caps_a[k].a + caps_a[k].b);
+      sp.radius = 0.5 * (caps_a[k].b - caps_a[k].a).norm() * (1 + 1e-15) + 1e-15 * sp.centre.cwiseAbs().maxCoeff();
+    }
+  }
+  out.base_point = arm.base.translation();
+  out.scale = out.base_point.cwiseAbs().maxCoeff() + length + max_w;
+}
+
+PreparedArm prepare_arm(const Arm& arm, CapModel caps) {
+  PreparedArm p;
+  prepare_arm(arm, caps, p);
+  return p;
+}
+
+double contact_tolerance(const PreparedArm& arm, const ExactObject& object) {
+  return 1e-12 * (object.max_abs_coord + arm.scale);
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kPieces = PreparedArm::kPiecesPerArc;
+
+struct Tri {
+  const Vec3* v;
+  Vec3 lo, hi;
+  Vec3 n;     // unit normal, or 0 for a zero-area triangle (then the plane bound never prunes)
+  int index;  // in the source mesh
+};
+
+Tri make_tri(const Vec3* v, int index) {
+  Vec3 n = (v[1] - v[0]).cross(v[2] - v[0]);
+  const double len = n.norm();
+  n = len > 0 ? Vec3(n / len) : Vec3::Zero();
+  return {v, v[0].cwiseMin(v[1]).cwiseMin(v[2]), v[0].cwiseMax(v[1]).cwiseMax(v[2]), n, index};
+}
+
+// Distance from the triangle's plane: a lower bound on the distance to the triangle.
+inline double plane_distance(const Tri& t, const Vec3& p) { return std::abs(t.n.dot(p - t.v[0])); }
+
+// Can sub-arc a come closer than `bound` to the triangle (backbone distance)? False only when
+// certain, from lower bounds in increasing cost: the sub-arc sphere against the triangle's box and
+// plane, each piece sphere against the box, the piece's chord capsule against the plane, then
+// against the triangle (off by at most the sagitta, §4.5 "split further for the bounding volumes
+// only").
+bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound) {
+  const Sphere& whole = arm.arc_spheres[a];
+  const double reach = bound + whole.radius;
+  if (squared_distance_point_box(whole.centre, t.lo, t.hi) >= reach * reach) return false;
+  if (plane_distance(t, whole.centre) >= reach) return false;
+  for (int k = a * kPieces; k < (a + 1) * kPieces; ++k) {
+    const Sphere& s = arm.pieces[k];
+    const double cut = bound + s.radius;
+    if (squared_distance_point_box(s.centre, t.lo, t.hi) >= cut * cut) continue;
+    const Capsule& c = arm.capsules[k];
+    // Both chord ends on one side of the plane, farther than bound + sagitta: the piece is too.
+    const double ha = t.n.dot(c.a - t.v[0]), hb = t.n.dot(c.b - t.v[0]);
+    if ((ha > 0) == (hb > 0) && std::min(std::abs(ha), std::abs(hb)) - c.radius >= bound) continue;
+    if (distance_segment_triangle(c.a, c.b, t.v[0], t.v[1], t.v[2]) - c.radius < bound) return true;
+  }
+  return false;
+}
+
+// dist(Γ, T ∩ W) for sub-arc `arc` (§4.4), +inf when T misses the wedge; closest pair out.
+double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double eps, Vec3& pa, Vec3& pt) {
+  if (side == WedgeSide::outside) return kInf;
+  if (side == WedgeSide::inside) {
+    const SubArcTriangleResult r = distance_subarc_triangle(arc, v[0], v[1], v[2]);
+    pa = r.on_arc, pt = r.on_triangle;
+    return r.distance;
+  }
+  const ClippedPolygon poly = clip_triangle_wedge(arc, v[0], v[1], v[2], eps);
+  if (poly.n == 0) return kInf;
+  if (poly.n == 1) {
+    const PointSubArcResult r = distance_point_subarc(poly.v[0], arc);
+    pa = r.on_arc, pt = poly.v[0];
+    return r.distance;
+  }
+  double best = kInf;
+  auto take = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const SubArcTriangleResult r = distance_subarc_triangle(arc, a, b, c);
+    if (r.distance < best) best = r.distance, pa = r.on_arc, pt = r.on_triangle;
+  };
+  // A segment becomes a zero-area triangle without a zero-length edge (§4.3 degenerate path).
+  if (poly.n == 2) take(poly.v[0], 0.5 * (poly.v[0] + poly.v[1]), poly.v[1]);
+  for (int k = 1; k + 1 < poly.n && best > 0; ++k) take(poly.v[0], poly.v[k], poly.v[k + 1]);
+  return best;
+}
+
+// Does section s meet triangle t (backbone within w + ε, §4.4)?
+bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s, const Tri& t, double eps,
+                      bool cull) {
+  const double reach = s.w + eps;
+  const bool flat = arm.caps == CapModel::flat;
+  for (int a = s.first_arc; a < s.first_arc + s.arc_count; ++a) {
+    const SubArc& arc = arm.arcs[a];
+    const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
+    if (side == WedgeSide::outside) continue;
+    if (cull && !arc_may_beat(arm, a, t, std::nextafter(reach, kInf))) continue;
+    Vec3 pa, pt;
+    if (clipped_distance(arc, t.v, side, eps, pa, pt) <= reach) return true;
+  }
+  return false;
+}
+
+struct Best {
+  double clearance = kInf;
+  int section = -1, triangle = -1;
+  Vec3 on_arm = Vec3::Zero(), on_object = Vec3::Zero();
+};
+
+// Offer a backbone pair at backbone distance d for a section of radius w.
+void offer_tube(Best& best, double d, double w, const Vec3& pa, const Vec3& pt, int section, int triangle) {
+  const double c = std::max(0.0, d - w);
+  if (!(c < best.clearance)) return;
+  best.clearance = c, best.section = section, best.triangle = triangle, best.on_object = pt;
+  // The arm point is on the tube wall towards the object; for c = 0 the object point is inside.
+  best.on_arm = c > 0 ? Vec3(pa + (w / d) * (pt - pa)) : pt;
+}
+
+// Clearance between section s and triangle t, offered to `best` (§4.4 "Flat clearance").
+void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps, bool cull, Best& best) {
+  const PreparedArm::SectionData& s = arm.sections[si];
+  const bool flat = arm.caps == CapModel::flat;
+  for (int a = s.first_arc; a < s.first_arc + s.arc_count; ++a) {
+    const SubArc& arc = arm.arcs[a];
+    const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
+    if (side == WedgeSide::outside) continue;
+    if (cull && !arc_may_beat(arm, a, t, best.clearance + s.w)) continue;
+    Vec3 pa, pt;
+    const double d = clipped_distance(arc, t.v, side, eps, pa, pt);
+    if (d < kInf) offer_tube(best, d, s.w, pa, pt, si, t.index);
+  }
+  if (!flat) return;
+  // End discs. A point outside every wedge but on the section's side of the start plane is
+  // nearer D(s) than D(0) (§2), so a triangle wholly on that side skips D(0), and likewise for
+  // D(s); a triangle beyond the disc's sphere cannot improve either.
+  const Disc* discs[2] = {&s.start, &s.end};
+  for (int e = 0; e < 2; ++e) {
+    const Disc& disc = *discs[e];
+    if (cull) {
+      const double sgn = e == 0 ? 1.0 : -1.0;
+      bool beyond = true;
+      for (int k = 0; k < 3 && beyond; ++k) beyond = sgn * (t.v[k] - disc.centre).dot(disc.normal) >= 0;
+      if (beyond) continue;
+      if (distance_point_triangle(disc.centre, t.v[0], t.v[1], t.v[2]) - disc.radius >= best.clearance) continue;
+    }
+    const DiscTriangleResult r = distance_disc_triangle(disc, t.v[0], t.v[1], t.v[2]);
+    if (r.distance < best.clearance) {
+      best.clearance = r.distance, best.section = si, best.triangle = t.index;
+      best.on_arm = r.on_disc, best.on_object = r.on_triangle;
+    }
+  }
+}
+
+// Lower bound on the clearance of the node box against the whole arm (§4.5): per section the
+// larger of the backbone-AABB bound and the sphere bound, minimised over sections.
+double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, double best) {
+  double lb = kInf;
+  for (const PreparedArm::SectionData& s : arm.sections) {
+    // Squared comparisons first: most sections and pieces are dismissed without a sqrt.
+    const double cap = std::min(lb, best) + s.w;
+    if (!(cap > 0)) continue;  // this section's bound is ≥ −w, so it cannot lower lb
+    const double box2 = squared_distance_box_box(lo, hi, s.backbone_box.min(), s.backbone_box.max());
+    if (box2 >= cap * cap) continue;
+    double lb_sph = cap;  // in backbone units; values ≥ cap cannot lower lb
+    for (int a = s.first_arc; a < s.first_arc + s.arc_count; ++a) {
+      // The sub-arc sphere bounds its pieces from below: skip them when it cannot lower lb_sph.
+      const Sphere& whole = arm.arc_spheres[a];
+      const double ra = lb_sph + whole.radius;
+      if (squared_distance_point_box(whole.centre, lo, hi) >= ra * ra) continue;
+      for (int k = a * kPieces; k < (a + 1) * kPieces; ++k) {
+        const Sphere& sp = arm.pieces[k];
+        const double r = lb_sph + sp.radius;
+        const double d2 = squared_distance_point_box(sp.centre, lo, hi);
+        if (d2 >= r * r) continue;
+        lb_sph = std::max(0.0, std::sqrt(d2) - sp.radius);
+      }
+    }
+    if (lb_sph >= cap) continue;
+    lb = std::min(lb, std::max(std::sqrt(box2), lb_sph) - s.w);
+  }
+  return lb;
+}
+
+bool inside_closed(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
+  if (!object.closed || !options.containment) return false;
+  return options.traversal == Traversal::bvh ? point_in_closed_mesh(arm.base_point, object.bvh)
+                                             : point_in_closed_mesh(arm.base_point, object.mesh);
+}
+
+}  // namespace
+
+bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
+  const double eps = contact_tolerance(arm, object);
+  if (options.traversal == Traversal::brute_force) {
+    const TriangleMesh& m = object.mesh;
+    for (std::size_t ti = 0; ti < m.triangles.size(); ++ti) {
+      const auto& tr = m.triangles[ti];
+      const Vec3 v[3] = {m.vertices[tr[0]], m.vertices[tr[1]], m.vertices[tr[2]]};
+      const Tri t = make_tri(v, static_cast<int>(ti));
+      for (const auto& s : arm.sections)
+        if (section_collides(arm, s, t, eps, false)) return true;
+    }
+    return inside_closed(arm, object, options);
+  }
+  const ObjectBVH& bvh = object.bvh;
+  if (!bvh.empty()) {
+    const auto& nodes = bvh.nodes();
+    int stack[128];
+    for (const auto& s : arm.sections) {
+      const double reach = s.w + eps;
+      const Vec3 blo = s.backbone_box.min(), bhi = s.backbone_box.max();
+      int top = 0;
+      stack[top++] = 0;
+      while (top > 0) {
+        const ObjectBVH::Node& node = nodes[stack[--top]];
+        // Prune by the section's tube AABB, then by its culling spheres (§4.5).
+        if (squared_distance_box_box(node.lo, node.hi, blo, bhi) > reach * reach) continue;
+        bool near = false;
+        for (int a = s.first_arc; a < s.first_arc + s.arc_count && !near; ++a) {
+          const double ra = arm.arc_spheres[a].radius + reach;
+          if (squared_distance_point_box(arm.arc_spheres[a].centre, node.lo, node.hi) > ra * ra) continue;
+          for (int k = a * kPieces; k < (a + 1) * kPieces && !near; ++k) {
+            const double r = arm.pieces[k].radius + reach;
+            near = squared_distance_point_box(arm.pieces[k].centre, node.lo, node.hi) <= r * r;
+          }
+        }
+        if (!near) continue;
+        if (!node.leaf()) {
+          stack[top++] = node.first + 1;
+          stack[top++] = node.first;
+          continue;
+        }
+        for (int k = node.first; k < node.first + node.count; ++k) {
+          const Tri t = make_tri(bvh.corners(static_cast<std::size_t>(k)), bvh.original_index(static_cast<std::size_t>(k)));
+          if (squared_distance_box_box(t.lo, t.hi, blo, bhi) > reach * reach) continue;
+          if (section_collides(arm, s, t, eps, true)) return true;
+        }
+      }
+    }
+  }
+  return inside_closed(arm, object, options);
+}
+
+bool collide(const Arm& arm, CapModel caps, const ExactObject& object, const QueryOptions& options) {
+  thread_local PreparedArm prepared;
+  prepare_arm(arm, caps, prepared);
+  return collide(prepared, object, options);
+}
+
+ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
+  ArmMeshDistance out;
+  // Containment first: it is cheap (a ray, or nothing when p_0 is outside the object's box) and
+  // spares the surface search, which would only find the nearest face from inside.
+  if (inside_closed(arm, object, options)) {
+    out.collision = true;
+    out.distance = 0;
+    out.section = 0;
+    out.on_arm = out.on_object = arm.base_point;
+    return out;
+  }
+  const double eps = contact_tolerance(arm, object);
+  Best best;
+  const int nsec = static_cast<int>(arm.sections.size());
+  if (options.traversal == Traversal::brute_force) {
+    const TriangleMesh& m = object.mesh;
+    for (std::size_t ti = 0; ti < m.triangles.size() && best.clearance > eps; ++ti) {
+      const auto& tr = m.triangles[ti];
+      const Vec3 v[3] = {m.vertices[tr[0]], m.vertices[tr[1]], m.vertices[tr[2]]};
+      const Tri t = make_tri(v, static_cast<int>(ti));
+      for (int si = 0; si < nsec; ++si) section_clearance(arm, si, t, eps, false, best);
+    }
+  } else if (!object.bvh.empty()) {
+    const ObjectBVH& bvh = object.bvh;
+    const auto& nodes = bvh.nodes();
+    // Best-first on the §4.5 lower bound; the heap storage is reused across queries.
+    thread_local std::vector<std::pair<double, int>> heap;
+    heap.clear();
+    const auto cmp = std::greater<std::pair<double, int>>();
+    heap.emplace_back(node_lower_bound(arm, nodes[0].lo, nodes[0].hi, kInf), 0);
+    while (!heap.empty() && best.clearance > eps) {
+      std::pop_heap(heap.begin(), heap.end(), cmp);
+      const auto [lb, ni] = heap.back();
+      heap.pop_back();
+      if (lb >= best.clearance) break;
+      const ObjectBVH::Node& node = nodes[ni];
+      if (!node.leaf()) {
+        for (int c = node.first; c <= node.first + 1; ++c) {
+          const double clb = node_lower_bound(arm, nodes[c].lo, nodes[c].hi, best.clearance);
+          if (clb < best.clearance) {
+            heap.emplace_back(clb, c);
+            std::push_heap(heap.begin(), heap.end(), cmp);
+          }
+        }
+        continue;
+      }
+      for (int k = node.first; k < node.first + node.count && best.clearance > eps; ++k) {
+        const Tri t = make_tri(bvh.corners(static_cast<std::size_t>(k)), bvh.original_index(static_cast<std::size_t>(k)));
+        for (int si = 0; si < nsec; ++si) {
+          const auto& s = arm.sections[si];
+          const double lb_box =
+              std::sqrt(squared_distance_box_box(t.lo, t.hi, s.backbone_box.min(), s.backbone_box.max())) - s.w;
+          if (lb_box >= best.clearance) continue;
+          section_clearance(arm, si, t, eps, true, best);
+        }
+      }
+    }
+  }
+
+  if (best.clearance <= eps) {
+    out.collision = true;
+    out.distance = 0;
+    out.section = best.section, out.triangle = best.triangle;
+    out.on_arm = out.on_object = best.on_object;
+    return out;
+  }
+  out.distance = best.clearance;
+  out.section = best.section, out.triangle = best.triangle;
+  out.on_arm = best.on_arm, out.on_object = best.on_object;
+  return out;
+}
+
+ArmMeshDistance distance(const Arm& arm, CapModel caps, const ExactObject& object, const QueryOptions& options) {
+  thread_local PreparedArm prepared;
+  prepare_arm(arm, caps, prepared);
+  return distance(prepared, object, options);
+}
+
+}  // namespace cdecom

@@ -1,0 +1,6 @@
+cdecom_add_test(test_arm_tessellation SOURCES test_arm_tessellation.cpp LIBS cdecom::methods)
+# Each baseline family registers its own tests in its own file.
+include(${CMAKE_CURRENT_SOURCE_DIR}/fcl.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/bullet.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/ode.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cgal_points.cmake OPTIONAL)

@@ -1,0 +1,6 @@
+# Whole-arm queries: point–solid, wedge clipping, BVH, arm–mesh queries and batches.
+cdecom_add_test(test_point_solid SOURCES test_point_solid.cpp LIBS cdecom::core)
+cdecom_add_test(test_wedge_clip SOURCES test_wedge_clip.cpp LIBS cdecom::core)
+cdecom_add_test(test_arm_mesh SOURCES test_arm_mesh.cpp LIBS cdecom::core)
+cdecom_add_test(test_bvh SOURCES test_bvh.cpp LIBS cdecom::core)
+cdecom_add_test(test_batch SOURCES test_batch.cpp LIBS cdecom::core)

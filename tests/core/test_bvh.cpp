@@ -1,0 +1,203 @@
+// The object tree and arm bounds (design note §4.5), point-in-closed-mesh (§5), and the central
+// property: BVH traversal with pruning gives the brute-force answers (bool exactly, distance to
+// 1e-12).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "cdecom/bvh/arm_bounds.h"
+#include "cdecom/bvh/object_bvh.h"
+#include "cdecom/distance/point_solid.h"
+#include "cdecom/distance/point_triangle.h"
+#include "cdecom/distance/segment_triangle.h"
+#include "cdecom/mesh/procedural.h"
+#include "cdecom/query/arm_mesh.h"
+#include "cdecom/query/point_in_mesh.h"
+#include "query_test_util.h"
+
+using namespace cdecom;
+using namespace cdecom::testing;
+
+namespace {
+
+bool box_contains(const Vec3& lo, const Vec3& hi, const Vec3& p) {
+  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+}
+
+// A random object near the arm: a soup of triangles, or a closed sphere or box clutter.
+TriangleMesh random_object(std::mt19937_64& rng, const Arm& arm, int kind) {
+  std::uniform_real_distribution<double> u(0, 1);
+  if (kind == 3) {  // a closed sphere swallowing the whole arm: only containment can find it
+    double reach = 0;
+    for (const Section& sec : arm.sections) reach += sec.s + sec.w;
+    return make_sphere(arm.base.translation() + 0.3 * u(rng) * random_unit(rng), reach + 0.4, 10, 5);
+  }
+  if (kind == 0) return random_triangles_near(rng, arm, 3 + static_cast<int>(u(rng) * 10), 0.15);
+  if (kind == 1)
+    return make_sphere(random_backbone_point(rng, arm) + (0.1 + 0.5 * u(rng)) * random_unit(rng), 0.05 + 0.2 * u(rng), 8, 4);
+  const Vec3 c = random_backbone_point(rng, arm) + (0.1 + 0.4 * u(rng)) * random_unit(rng);
+  return make_box_clutter(c - Vec3::Constant(0.2), c + Vec3::Constant(0.2), 4, static_cast<std::uint64_t>(u(rng) * 1e9));
+}
+
+}  // namespace
+
+TEST(ObjectBVH, StructureCoversEveryTriangleOnceWithNestedBoxes) {
+  for (int tris : {12, 100, 1024, 5000}) {
+    const TriangleMesh m = make_sphere_with_triangles(Vec3(0.1, -0.2, 0.3), 0.7, tris);
+    const ObjectBVH bvh(m);
+    const auto& nodes = bvh.nodes();
+    std::vector<int> seen(m.triangles.size(), 0);
+    std::size_t leaves = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const auto& nd = nodes[i];
+      if (nd.leaf()) {
+        ++leaves;
+        EXPECT_LE(nd.count, 4);
+        for (int k = nd.first; k < nd.first + nd.count; ++k) {
+          ++seen[static_cast<std::size_t>(bvh.original_index(static_cast<std::size_t>(k)))];
+          const auto& t = m.triangles[static_cast<std::size_t>(bvh.original_index(static_cast<std::size_t>(k)))];
+          for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(bvh.corners(static_cast<std::size_t>(k))[c], m.vertices[static_cast<std::size_t>(t[c])]);
+            EXPECT_TRUE(box_contains(nd.lo, nd.hi, m.vertices[static_cast<std::size_t>(t[c])]));
+          }
+        }
+      } else {
+        for (int c = nd.first; c <= nd.first + 1; ++c) {
+          EXPECT_GT(c, static_cast<int>(i));
+          EXPECT_TRUE(box_contains(nd.lo, nd.hi, nodes[c].lo) && box_contains(nd.lo, nd.hi, nodes[c].hi));
+        }
+      }
+    }
+    for (int s : seen) EXPECT_EQ(s, 1);
+    EXPECT_EQ(nodes.size(), 2 * leaves - 1);
+    EXPECT_LE(bvh.depth(), static_cast<int>(std::ceil(std::log2(m.triangles.size()))) + 1);
+    EXPECT_GT(bvh.bytes(), m.triangles.size() * 3 * sizeof(Vec3));
+    EXPECT_LT(bvh.bytes(), m.triangles.size() * 200);
+  }
+  EXPECT_TRUE(ObjectBVH(TriangleMesh{}).empty());
+}
+
+TEST(ArmBounds, TubeBoxIsTightAndSpheresEnclosePieces) {
+  // §4.5: the backbone AABB contains every sampled point and is touched by the samples up to the
+  // sampling sagitta; sub-arc and piece spheres contain their arcs.
+  std::mt19937_64 rng(41);
+  for (int c = 0; c < cases(2000); ++c) {
+    const Arm arm = random_arm(rng, 1);
+    const Section& sec = arm.sections[0];
+    const Frame F = forward_kinematics(arm).start[0];
+    const Eigen::AlignedBox3d box = section_backbone_box(F, sec);
+    const int n = 2000;
+    Eigen::AlignedBox3d sampled;
+    for (int k = 0; k <= n; ++k) sampled.extend(backbone_point(F, sec.kappa, k * sec.s / n));
+    const double h = sec.s / n, slack = 1e-14 * (1 + F.translation().norm() + sec.s);
+    EXPECT_TRUE((sampled.min().array() >= box.min().array() - slack).all()) << c;
+    EXPECT_TRUE((sampled.max().array() <= box.max().array() + slack).all()) << c;
+    const double sag = std::abs(sec.kappa) * h * h / 2 + slack;
+    EXPECT_TRUE((sampled.min().array() <= box.min().array() + sag).all()) << c;
+    EXPECT_TRUE((sampled.max().array() >= box.max().array() - sag).all()) << c;
+    for (const SubArc& a : make_subarcs(arm, forward_kinematics(arm))) {
+      Sphere pieces[4];
+      subarc_piece_spheres(a, 4, pieces);
+      const Sphere whole = subarc_sphere(a);
+      for (int k = 0; k <= 400; ++k) {
+        const double sigma = k * a.len / 400;
+        const Vec3 p = backbone_point(a.f0, a.kappa, sigma);
+        EXPECT_LE((p - whole.centre).norm(), whole.radius + slack);
+        const Sphere& s = pieces[std::min(3, static_cast<int>(4 * sigma / a.len))];
+        EXPECT_LE((p - s.centre).norm(), s.radius + slack);
+      }
+    }
+  }
+}
+
+TEST(ArmBounds, SegmentTriangleDistanceAgainstSampling) {
+  // The capsule bound's segment–triangle distance: d ≤ D_N ≤ d + |seg|/(2N) for N samples.
+  std::mt19937_64 rng(44);
+  std::uniform_real_distribution<double> u(0, 1);
+  int zero = 0;
+  for (int c = 0; c < cases(10000); ++c) {
+    const Vec3 a = random_unit(rng), b = random_unit(rng), cc = random_unit(rng);
+    const Vec3 p0 = 0.8 * u(rng) * random_unit(rng), p1 = p0 + (0.1 + u(rng)) * random_unit(rng);
+    const double d = distance_segment_triangle(p0, p1, a, b, cc);
+    const int n = 1000;
+    double dn = INFINITY;
+    for (int k = 0; k <= n; ++k) dn = std::min(dn, distance_point_triangle(p0 + (double(k) / n) * (p1 - p0), a, b, cc));
+    EXPECT_LE(d, dn + 1e-15) << c;
+    EXPECT_GE(d, dn - (p1 - p0).norm() / (2 * n) - 1e-15) << c;
+    zero += d == 0;
+  }
+  EXPECT_GT(zero, cases(10000) / 20);
+}
+
+TEST(PointInMesh, RayParityAgreesWithWindingNumberAndAnalyticBox) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const TriangleMesh box = make_box(Vec3(-0.5, -0.4, -0.3), Vec3(0.5, 0.4, 0.3));
+  const TriangleMesh sphere = make_sphere_with_triangles(Vec3(0.1, 0, 0), 0.8, 1024);
+  const TriangleMesh cyl = make_cylinder(Vec3(0, 0, -0.5), 0.4, 1.0, 24);
+  const TriangleMesh clutter = make_box_clutter(Vec3(-1, -1, -1), Vec3(1, 1, 1), 8, 7);
+  int inside = 0;
+  for (const TriangleMesh* m : {&box, &sphere, &cyl, &clutter}) {
+    const ObjectBVH bvh(*m);
+    for (int k = 0; k < cases(10000) / 4; ++k) {
+      // Half the points on a coarse grid that hits faces' planes, edges and vertices exactly.
+      const Vec3 p = k % 2 ? Vec3(u(rng), u(rng), u(rng))
+                           : Vec3(std::round(u(rng) * 10) / 10, std::round(u(rng) * 10) / 10, std::round(u(rng) * 10) / 10);
+      const double wn = winding_number(p, *m);
+      double surface = INFINITY;
+      for (const auto& t : m->triangles)
+        surface = std::min(surface, distance_point_triangle(p, m->vertices[t[0]], m->vertices[t[1]], m->vertices[t[2]]));
+      if (surface > 1e-12) {  // off the surface, where containment is defined
+        EXPECT_EQ(point_in_closed_mesh(p, bvh), std::abs(wn) > 0.5) << p.transpose();
+        EXPECT_EQ(point_in_closed_mesh(p, *m), std::abs(wn) > 0.5);
+        EXPECT_NEAR(std::abs(wn), std::round(std::abs(wn)), 1e-9);
+      }
+      if (m == &box && (p.cwiseAbs().array() < Eigen::Array3d(0.5, 0.4, 0.3)).all()) {
+        EXPECT_TRUE(point_in_closed_mesh(p, bvh));
+        ++inside;
+      }
+      if (m == &box && (p.cwiseAbs().array() > Eigen::Array3d(0.5, 0.4, 0.3)).any()) {
+        EXPECT_FALSE(point_in_closed_mesh(p, bvh));
+      }
+    }
+  }
+  EXPECT_GT(inside, cases(10000) / 4 / 50);
+}
+
+TEST(ArmMeshBVH, PropertyBvhEqualsBruteForce) {
+  // Bool identical; distance to 1e-12; the closest pair realises the distance, lies on the
+  // reported triangle and on the arm's boundary.
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> u(0, 1);
+  QueryOptions brute;
+  brute.traversal = Traversal::brute_force;
+  int hits = 0, inside_hits = 0;
+  const int n = cases(10000);
+  for (int c = 0; c < n; ++c) {
+    const Arm arm = random_arm(rng);
+    const CapModel caps = c % 2 ? CapModel::flat : CapModel::round;
+    const TriangleMesh mesh = random_object(rng, arm, c % 50 == 7 ? 3 : c % 3);
+    const ExactObject o = prepare_object(mesh);
+    const PreparedArm pa = prepare_arm(arm, caps);
+    const bool b1 = collide(pa, o), b0 = collide(pa, o, brute);
+    ASSERT_EQ(b1, b0) << "case " << c;
+    const ArmMeshDistance d1 = distance(pa, o), d0 = distance(pa, o, brute);
+    ASSERT_NEAR(d1.distance, d0.distance, 1e-12) << "case " << c;
+    EXPECT_EQ(d1.collision, b1) << "case " << c;
+    hits += b1;
+    if (d1.collision && d1.triangle < 0) ++inside_hits;
+    if (!d1.collision) {
+      EXPECT_NEAR((d1.on_arm - d1.on_object).norm(), d1.distance, 1e-12);
+      const auto& t = mesh.triangles[static_cast<std::size_t>(d1.triangle)];
+      EXPECT_LT(distance_point_triangle(d1.on_object, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]), 1e-12);
+      EXPECT_NEAR(signed_distance_point_arm(d1.on_arm, pa.arcs, caps).signed_distance, 0, 1e-9) << "case " << c;
+    } else if (d1.triangle >= 0) {
+      EXPECT_LE(signed_distance_point_arm(d1.on_object, pa.arcs, caps).signed_distance, 1e-9) << "case " << c;
+    }
+  }
+  EXPECT_GT(hits, n / 5);
+  EXPECT_LT(hits, n * 4 / 5);
+  EXPECT_GT(inside_hits, 0);
+}

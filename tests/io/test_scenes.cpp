@@ -1,0 +1,82 @@
+// Scene files and random configuration sets: reproducible, within the arm's ranges, valid, and
+// placed so that about half of the random configurations collide (architecture.md, benchmark
+// protocol), which is what makes accuracy measurable.
+#include <cmath>
+#include <filesystem>
+
+#include "cdecom/io/random_configurations.h"
+#include "cdecom/io/scene.h"
+#include "cdecom/query/batch.h"
+#include "test_helpers.h"
+
+using namespace cdecom;
+using cdecom::testing::expect_input_error;
+using cdecom::testing::write_file;
+
+namespace {
+std::string scene_path(const std::string& name) { return std::string(CDECOM_DATASETS) + "/scenes/" + name + ".json"; }
+}  // namespace
+
+TEST(RandomConfigurations, ReproducibleWithinRangesAndValid) {
+  const ArmDescription arm = load_arm_description(std::string(CDECOM_DATASETS) + "/arms/octarm.json");
+  const auto a = random_configurations(arm, 500, 7), b = random_configurations(arm, 500, 7);
+  const auto c = random_configurations(arm, 500, 8);
+  ASSERT_EQ(a.size(), 500u);
+  EXPECT_EQ(a[123].sections[2].kappa, b[123].sections[2].kappa);
+  EXPECT_NE(a[123].sections[2].kappa, c[123].sections[2].kappa);
+  double min_k = 1e9, max_k = -1e9;
+  for (const Arm& x : a) {
+    validate_arm(x, CapModel::flat);  // the ranges keep |κ|w < 1
+    for (std::size_t i = 0; i < 3; ++i) {
+      const SectionShape& s = arm.sections[i];
+      EXPECT_GE(x.sections[i].s, *s.length_min);
+      EXPECT_LE(x.sections[i].s, *s.length_max);
+      EXPECT_LE(std::abs(x.sections[i].kappa), *s.curvature_max);
+      EXPECT_LE(std::abs(x.sections[i].phi), std::acos(-1.0));
+      EXPECT_EQ(x.sections[i].w, s.radius);
+    }
+    min_k = std::min(min_k, x.sections[0].kappa);
+    max_k = std::max(max_k, x.sections[0].kappa);
+  }
+  EXPECT_LT(min_k, -7.5);  // the whole range is used
+  EXPECT_GT(max_k, 7.5);
+  expect_input_error([] { random_configurations(parse_arm_description("{\"sections\":[{\"radius\":0.1}]}", "a"), 1, 1); },
+                     {"sections[0]", "need length_min"});
+}
+
+TEST(Scenes, AboutHalfOfRandomConfigurationsCollide) {
+  for (const std::string name : {"teapot", "bunny", "sphere", "clutter"}) {
+    const Scene scene = load_scene(scene_path(name));
+    EXPECT_EQ(scene.name, name);
+    EXPECT_EQ(scene.closed, name == "sphere" || name == "clutter") << name;
+    const ExactObject object = prepare_object(scene.object);
+    const auto hits = collide_batch(random_configurations(scene.arm, 1000, 11), CapModel::flat, object);
+    double fraction = 0;
+    for (auto h : hits) fraction += h;
+    fraction /= hits.size();
+    EXPECT_GT(fraction, 0.35) << name;
+    EXPECT_LT(fraction, 0.65) << name;
+  }
+}
+
+TEST(Scenes, TeapotSceneIsTheTeapotInMetres) {
+  const Scene s = load_scene(scene_path("teapot"));
+  EXPECT_EQ(s.object.triangles.size(), 992u);
+  EXPECT_NEAR(bounding_box(s.object).sizes().x(), 0.35, 0.001);
+}
+
+TEST(Scenes, BadScenesNameTheFileAndElement) {
+  const std::string arm = (std::filesystem::path(CDECOM_DATASETS) / "arms/octarm.json").string();
+  auto bad = [&](const std::string& name, const std::string& json, std::initializer_list<std::string> parts) {
+    expect_input_error([&] { load_scene(write_file(name, json)); }, parts);
+  };
+  bad("s1.json", "{\"arm\": \"" + arm + "\"}", {"s1.json", "exactly one of \"mesh\" and \"procedural\""});
+  bad("s2.json", "{\"arm\": \"" + arm + "\", \"mesh\": \"nowhere.ply\"}", {"nowhere.ply", "no such file"});
+  bad("s3.json", "{\"arm\": \"" + arm + "\", \"procedural\": {\"shape\": \"torus\"}}", {"s3.json", "unknown shape 'torus'"});
+  bad("s4.json", "{\"arm\": \"" + arm + "\", \"procedural\": {\"shape\": \"sphere\", \"radius\": -1, \"triangles\": 100}}",
+      {"s4.json", "procedural", "radius"});
+  bad("s5.json", "{\"arm\": \"" + arm + "\", \"mesh\": \"x.ply\", \"scale\": \"big\"}", {"s5.json", "scale: must be a number"});
+  bad("s6.json", "{\"arm\": \"" + arm + "\", \"mesh\": \"x.ply\", \"translate\": [1, 2]}", {"translate", "three numbers"});
+  bad("s7.json", "{\"arm\": \"" + arm + "\", \"meshes\": 1}", {"unknown key \"meshes\""});
+  bad("s8.json", "{\"mesh\": \"x.ply\"}", {"s8.json", "arm: must be a file name"});
+}
