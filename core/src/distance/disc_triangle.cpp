@@ -9,7 +9,6 @@
 
 #include "cdecom/distance/subarc_triangle.h"
 #include "cdecom/kinematics/forward.h"
-#include "cdecom/kinematics/stable_functions.h"
 
 namespace cdecom {
 namespace {
@@ -51,25 +50,12 @@ std::array<SubArc, 4> disc_rim(const Disc& disc) {
   F.linear().col(1) = y;
   F.linear().col(2) = u.cross(y);
   F.translation() = disc.centre + w * u;
+  // Four quarter-arcs by hand rather than by append_subarcs: κ·2πw rounds either side of 2π.
   std::array<SubArc, 4> rim;
-  // Built by hand rather than by append_subarcs: κ·2πw rounds either side of 2π.
-  const double half = 0.25 * std::acos(-1.0);  // θℓ/2 = π/4
   for (int k = 0; k < 4; ++k) {
-    SubArc& a = rim[k];
-    a.f0 = F * arc_transform(kappa, k * len);
-    const Frame f1 = F * arc_transform(kappa, (k + 1) * len);
-    a.B0 = a.f0.translation();
-    a.B2 = f1.translation();
-    a.t0 = a.f0.linear().col(2);
-    a.t1 = f1.linear().col(2);
-    a.B1 = a.B0 + (0.5 * len * tanc(half)) * a.t0;
-    a.omega = std::cos(half);
-    a.kappa = kappa;
-    a.len = len;
-    a.w = 0;
-    a.section = -1;
-    a.index = k;
-    a.count = 4;
+    rim[k] = make_subarc(F, kappa, len, k);
+    rim[k].section = -1;
+    rim[k].count = 4;
   }
   return rim;
 }

@@ -19,25 +19,29 @@ int subarc_count(double kappa, double s) {
   return std::max(1, static_cast<int>(pieces));
 }
 
+SubArc make_subarc(const Frame& F, double kappa, double len, int j) {
+  const double half = 0.5 * kappa * len;  // θℓ/2, |θℓ/2| ≤ π/4
+  SubArc a;
+  a.f0 = F * arc_transform(kappa, j * len);
+  const Frame f1 = F * arc_transform(kappa, (j + 1) * len);
+  a.B0 = a.f0.translation();
+  a.B2 = f1.translation();
+  a.t0 = a.f0.linear().col(2);
+  a.t1 = f1.linear().col(2);
+  a.B1 = a.B0 + (0.5 * len * tanc(half)) * a.t0;
+  a.omega = std::cos(half);
+  a.kappa = kappa;
+  a.len = len;
+  a.index = j;
+  return a;
+}
+
 void append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out) {
   const int m = subarc_count(sec.kappa, sec.s);
-  const double len = sec.s / m;
-  const double half = 0.5 * sec.kappa * len;  // θℓ/2, |θℓ/2| ≤ π/4
   for (int j = 0; j < m; ++j) {
-    SubArc a;
-    a.f0 = F * arc_transform(sec.kappa, j * len);
-    const Frame f1 = F * arc_transform(sec.kappa, (j + 1) * len);
-    a.B0 = a.f0.translation();
-    a.B2 = f1.translation();
-    a.t0 = a.f0.linear().col(2);
-    a.t1 = f1.linear().col(2);
-    a.B1 = a.B0 + (0.5 * len * tanc(half)) * a.t0;
-    a.omega = std::cos(half);
-    a.kappa = sec.kappa;
-    a.len = len;
+    SubArc a = make_subarc(F, sec.kappa, sec.s / m, j);
     a.w = sec.w;
     a.section = section_index;
-    a.index = j;
     a.count = m;
     out.push_back(a);
   }

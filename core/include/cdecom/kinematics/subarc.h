@@ -24,6 +24,10 @@ struct SubArc {
   Vec3 point(double lambda) const;  // B(λ) = N(λ)/D(λ), λ ∈ [0, 1]
 };
 
+// Sub-arc j of length `len` of an arc of curvature kappa whose start frame is F (computed directly
+// as F·A(κ, j·len), §1); |κ·len| ≤ π/2 is the caller's promise. section/index/count/w are left 0.
+SubArc make_subarc(const Frame& F, double kappa, double len, int j);
+
 // Number of sub-arcs for a section of bend |kappa*s| (at least 1).
 int subarc_count(double kappa, double s);
 
