@@ -1,6 +1,6 @@
 // cgal-points:N: the covering radii hold (random surface points lie within them of a sample),
 // surface contact is never missed, the distance bounds the exact one from above and its error
-// shrinks with N, agreement with exact on clear cases, and clear errors for bad names.
+// shrinks with N. What every baseline shares is in test_every_baseline.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -76,27 +76,6 @@ TEST(CgalPointsMethod, ObjectCoveringRadiusHolds) {
   EXPECT_GT(worst, 0.3 * r);
 }
 
-TEST(CgalPointsMethod, AgreesWithExactOnClearCases) {
-  for (const CapModel caps : {CapModel::flat, CapModel::round}) {
-    auto points = make_method("cgal-points:2000", caps);
-    auto exact = make_method("exact", caps);
-    EXPECT_EQ(points->name(), "cgal-points:2000");
-    const Arm arm = octarm();
-    for (auto* m : {points.get(), exact.get()}) {
-      m->prepare(far_object());
-      m->set_configuration(arm);
-      EXPECT_FALSE(m->collide()) << m->name() << " far";
-      EXPECT_GT(*m->distance(), 1.0);
-      m->prepare(crossing_box(arm));
-      m->set_configuration(arm);
-      EXPECT_TRUE(m->collide()) << m->name() << " crossing";
-      EXPECT_EQ(*m->distance(), 0.0);
-    }
-    EXPECT_GT(points->model_bytes(), 0u);
-    EXPECT_GT(points->object_bytes(), 0u);
-  }
-}
-
 TEST(CgalPointsMethod, DistanceErrorShrinksWithN) {
   // Spheres 1-2 cm from the tube (one scene alone can be lucky at a coarse N: average over 12).
   std::vector<Case> scenes;
@@ -159,29 +138,3 @@ TEST(CgalPointsMethod, NeverMissesSurfaceContactAndFalseAlarmsShrink) {
   EXPECT_LT(hits, 80);
 }
 
-TEST(CgalPointsMethod, BadNamesGiveInputErrors) {
-  EXPECT_THROW(make_method("cgal-points", CapModel::flat), InputError);
-  EXPECT_THROW(make_method("cgal-points:3", CapModel::flat), InputError);
-  EXPECT_THROW(make_method("cgal-points:", CapModel::flat), InputError);
-  try {
-    make_method("no-such-method", CapModel::flat);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cgal-points:N"), std::string::npos) << e.what();
-  }
-}
-
-// A known effect to show, not hide: only the surfaces are sampled, so an arm wholly inside a
-// closed object is reported free (with its surface distance) while exact collides.
-TEST(CgalPointsMethod, MissesAnArmWhollyInsideAClosedObject) {
-  const TriangleMesh big = make_box(Vec3(-2, -2, -2), Vec3(2, 2, 2));
-  auto m = make_method("cgal-points:2000", CapModel::flat);
-  auto exact = make_method("exact", CapModel::flat);
-  for (auto* x : {m.get(), exact.get()}) {
-    x->prepare(big);
-    x->set_configuration(octarm());
-  }
-  EXPECT_TRUE(exact->collide());
-  EXPECT_FALSE(m->collide());
-  EXPECT_GT(*m->distance(), 1.0);
-}

@@ -189,19 +189,6 @@ TEST(FclMethods, AgreeWithExactOnDeepOverlap) {
   }
 }
 
-// The known limitation, shown: surface-only tests miss an arm wholly inside a closed object.
-TEST(FclMethods, MissArmWhollyInsideClosedObject) {
-  const TriangleMesh room = make_box(Vec3(-2, -2, -2), Vec3(2, 2, 2));
-  auto exact = make_method("exact", CapModel::flat);
-  EXPECT_TRUE(ask(*exact, room, octarm()).collision);
-  for (const char* spec : {"fcl-mesh:500", "fcl-capsules:8"}) {
-    auto m = make_method(spec, CapModel::flat);
-    const Answer a = ask(*m, room, octarm());
-    EXPECT_FALSE(a.collision) << spec;
-    EXPECT_GT(a.distance, 1.0) << spec;  // to the walls
-  }
-}
-
 // Straight tube: the inscribed polygon is the only error, w(1 − cos(π/m)), attained at the middle of
 // a polygon edge; sampled densely around, the largest error must match it and fall like 1/N.
 TEST(FclMethods, MeshErrorOnStraightTubeMatchesFormulaAndFallsLikeOneOverN) {

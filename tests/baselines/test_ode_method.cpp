@@ -1,6 +1,5 @@
 // ode-opcode:N: the ODE found is double precision with OPCODE as its trimesh collider (its
-// configuration string is printed), agreement with exact on clear cases, fewer disagreements on
-// near-contact cases as N grows, and clear errors for bad names.
+// configuration string is printed). What every baseline shares is in test_every_baseline.cpp.
 #include <gtest/gtest.h>
 
 #include <ode/ode.h>
@@ -25,71 +24,3 @@ TEST(OdeOpcodeMethod, TrimeshColliderIsOpcodeInDoublePrecision) {
   EXPECT_EQ(sizeof(dReal), sizeof(double));
 }
 
-TEST(OdeOpcodeMethod, AgreesWithExactOnClearCases) {
-  for (const CapModel caps : {CapModel::flat, CapModel::round}) {
-    auto ode = make_method("ode-opcode:2000", caps);
-    auto exact = make_method("exact", caps);
-    EXPECT_EQ(ode->name(), "ode-opcode:2000");
-    const Arm arm = octarm();
-    for (auto* m : {ode.get(), exact.get()}) {
-      m->prepare(far_object());
-      m->set_configuration(arm);
-      EXPECT_FALSE(m->collide()) << m->name() << " far";
-      m->prepare(crossing_box(arm));
-      m->set_configuration(arm);
-      EXPECT_TRUE(m->collide()) << m->name() << " crossing";
-    }
-    EXPECT_FALSE(ode->distance().has_value());
-    EXPECT_GT(ode->model_bytes(), 0u);
-    EXPECT_GT(ode->object_bytes(), 0u);
-  }
-}
-
-TEST(OdeOpcodeMethod, NearContactDisagreementsShrinkWithResolution) {
-  const std::vector<Case> cases = near_contact_cases(150, 0.004, 7);
-  auto exact = make_method("exact", CapModel::flat);
-  int hits = 0;
-  auto coarse = make_method("ode-opcode:100", CapModel::flat);
-  auto fine = make_method("ode-opcode:4000", CapModel::flat);
-  const int d_coarse = disagreements(*coarse, *exact, cases, &hits);
-  const int d_fine = disagreements(*fine, *exact, cases);
-  std::cout << "ode-opcode near contact (" << cases.size() << " cases, " << hits << " colliding): " << d_coarse
-            << " disagreements at N=100, " << d_fine << " at N=4000\n";
-  EXPECT_GT(hits, 30);  // the set really straddles contact
-  EXPECT_GT(hits, static_cast<int>(cases.size()) - 120);
-  EXPECT_GT(d_coarse, 0);  // a coarse inscribed mesh misses shallow contacts
-  EXPECT_LT(d_fine, d_coarse);
-  EXPECT_LE(d_fine, static_cast<int>(cases.size()) / 10);
-}
-
-TEST(OdeOpcodeMethod, BadNamesGiveInputErrors) {
-  EXPECT_THROW(make_method("ode-opcode", CapModel::flat), InputError);
-  EXPECT_THROW(make_method("ode-opcode:23", CapModel::flat), InputError);
-  EXPECT_THROW(make_method("ode-opcode:-5", CapModel::flat), InputError);
-  try {
-    make_method("ode-opcode:10", CapModel::flat);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("24"), std::string::npos) << e.what();
-  }
-  try {
-    make_method("no-such-method", CapModel::flat);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("ode-opcode:N"), std::string::npos) << e.what();
-  }
-}
-
-// A known effect to show, not hide: the mesh pair only meets where surfaces cross, so an arm
-// wholly inside a closed object is reported free while exact (containment counts) collides.
-TEST(OdeOpcodeMethod, MissesAnArmWhollyInsideAClosedObject) {
-  const TriangleMesh big = make_box(Vec3(-2, -2, -2), Vec3(2, 2, 2));
-  auto m = make_method("ode-opcode:2000", CapModel::flat);
-  auto exact = make_method("exact", CapModel::flat);
-  for (auto* x : {m.get(), exact.get()}) {
-    x->prepare(big);
-    x->set_configuration(octarm());
-  }
-  EXPECT_TRUE(exact->collide());
-  EXPECT_FALSE(m->collide());
-}
