@@ -5,6 +5,7 @@ function(cdecom_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_compile_definitions(${name} PRIVATE
     CDECOM_DATASET_CACHE="${CDECOM_DATASET_CACHE}"
     CDECOM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -12,29 +12,10 @@
 #include "cdecom/distance/point_triangle.h"
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/kinematics/subarc.h"
+#include "test_geometry.h"
 
 namespace cdecom::test {
 
-inline const double kPi = std::acos(-1.0);
-
-inline Vec3 random_unit(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  Vec3 v(n(rng), n(rng), n(rng));
-  return v.normalized();
-}
-
-inline Frame random_frame(std::mt19937_64& rng, double spread) {
-  std::uniform_real_distribution<double> u(-spread, spread);
-  std::normal_distribution<double> n(0, 1);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  q.normalize();
-  Frame F = Frame::Identity();
-  F.linear() = q.toRotationMatrix();
-  F.translation() = Vec3(u(rng), u(rng), u(rng));
-  return F;
-}
-
-// Curvatures that stress the κ → 0 limit as well as generic bends.
 inline double random_kappa(std::mt19937_64& rng) {
   std::uniform_int_distribution<int> pick(0, 7);
   std::uniform_real_distribution<double> u(-4, 4);

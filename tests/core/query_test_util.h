@@ -8,10 +8,16 @@
 #include "cdecom/arm.h"
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/mesh/triangle_mesh.h"
+#include "test_geometry.h"
 
 namespace cdecom::testing {
 
-inline const double kPi = std::acos(-1.0);
+using test::arm_of;
+using test::default_arm;
+using test::kPi;
+using test::random_frame;
+using test::random_unit;
+using test::soup;
 
 // Number of random cases; CDECOM_QUICK_TESTS shrinks it for debugging builds only.
 inline int cases(int n) {
@@ -20,43 +26,6 @@ inline int cases(int n) {
 #else
   return n;
 #endif
-}
-
-inline Arm arm_of(std::initializer_list<Section> secs, const Frame& base = Frame::Identity()) {
-  Arm a;
-  a.sections = secs;
-  a.base = base;
-  return a;
-}
-
-// §6 default: κ = 1, s = π/2, w = 0.1, φ = 0, base = world.
-inline Arm default_arm() { return arm_of({{1.0, kPi / 2, 0.0, 0.1}}); }
-
-inline TriangleMesh soup(std::initializer_list<std::array<Vec3, 3>> tris) {
-  TriangleMesh m;
-  for (const auto& t : tris) {
-    const int b = static_cast<int>(m.vertices.size());
-    for (const Vec3& v : t) m.vertices.push_back(v);
-    m.triangles.push_back({b, b + 1, b + 2});
-  }
-  return m;
-}
-
-inline Vec3 random_unit(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  Vec3 v(n(rng), n(rng), n(rng));
-  return v.normalized();
-}
-
-inline Frame random_pose(std::mt19937_64& rng, double translate) {
-  std::uniform_real_distribution<double> u(-translate, translate);
-  std::normal_distribution<double> n(0, 1);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  q.normalize();
-  Frame g = Frame::Identity();
-  g.linear() = q.toRotationMatrix();
-  g.translation() = Vec3(u(rng), u(rng), u(rng));
-  return g;
 }
 
 // 1–3 sections with |κ|w ≤ 0.95 (valid for both cap models); κ is sometimes exactly 0 or tiny,
@@ -76,7 +45,7 @@ inline Arm random_arm(std::mt19937_64& rng, int max_sections = 3) {
     s.phi = (2 * u(rng) - 1) * kPi;
     arm.sections.push_back(s);
   }
-  arm.base = random_pose(rng, 0.5);
+  arm.base = random_frame(rng, 0.5);
   return arm;
 }
 

@@ -239,7 +239,7 @@ TEST(ArmMesh, PropertyU24RigidMotionInvariance) {
     const Arm arm = random_arm(rng);
     TriangleMesh mesh = random_triangles_near(rng, arm, 2, 0.15);
     if (c % 4 == 0) append(mesh, make_sphere(random_backbone_point(rng, arm) + 0.2 * random_unit(rng), 0.1, 8, 4));
-    const Frame g = random_pose(rng, 2.0);
+    const Frame g = random_frame(rng, 2.0);
     Arm moved = arm;
     moved.base = g * arm.base;
     TriangleMesh mm = mesh;
