@@ -19,6 +19,7 @@ add_subdirectory(paper)
 if(NOT CDECOM_CORE_ONLY)
   add_subdirectory(io)
   add_subdirectory(baselines)
+  add_subdirectory(groundtruth)
 endif()
 
 # find_package(cdecom) after cmake --install gives a working cdecom::core.

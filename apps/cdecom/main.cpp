@@ -18,7 +18,12 @@ Usage:
   cdecom check --arm ARM.json --mesh MESHFILE [--scale S] [--translate X,Y,Z] [--rotate-rpy R,P,Y]
                --configs CONFIGS.csv [--method NAME] [--caps flat|round] [--out OUT.csv]
       Check every configuration of CONFIGS.csv (header kappa1,s1,phi1,kappa2,...) against the mesh.
-      Writes config,collision,distance,seconds (to OUT.csv, or stdout).
+      Writes config,collision,distance,seconds (to OUT.csv, or stdout). Methods: exact (default),
+      exact-nobvh, paper, fcl-mesh:N, fcl-capsules:K, bullet-gimpact:N, ode-opcode:N, cgal-points:N.
+  cdecom validate --scene NAME|SCENE.json --set random:N|near:N:BAND --methods M1,M2,...
+                  [--caps flat|round] [--seed S] [--threads T] [--out-dir DIR]
+      Compare methods with the certified CGAL ground-truth oracle on a configuration set; writes
+      per-configuration and summary tables under results/validation/ (cdecom validate --help).
   cdecom --help | --version
 
 Mesh pose: scale first, then roll-pitch-yaw about fixed x, y, z (radians), then translate (metres).

@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""results/tables/exactness_summary.*: every method against the certified oracle, gathered from the
+`cdecom validate` summaries in results/validation/ (one row per scene, set, cap model and method)."""
+import csv
+import glob
+import json
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "lib"))
+import results  # noqa: E402
+
+NAME = re.compile(r"validation-(?P<scene>[^-]+)-(?P<set>.+)-(?P<caps>flat|round)-summary\.csv$")
+
+
+def fmt_rate(x):
+    return "" if x in ("", None) else "%.3g %%" % (100 * float(x))
+
+
+def fmt_err(x):
+    return "–" if x in ("", None) else "%.2g" % float(x)
+
+
+def main():
+    build = sys.argv[1] if len(sys.argv) > 1 else os.path.join(results.ROOT, "build")
+    files = sorted(glob.glob(os.path.join(results.ROOT, "results", "validation", "validation-*-summary.csv")))
+    if not files:
+        sys.exit("make_exactness_summary: no results/validation/*-summary.csv (run cdecom validate first)")
+    columns = ["scene", "set", "caps", "method", "configs", "oracle_collide", "unresolved", "false_negative",
+               "false_positive", "FN_rate", "FP_rate", "max_distance_error_m"]
+    rows, sources = [], []
+    for path in files:
+        m = NAME.search(os.path.basename(path))
+        if not m:
+            sys.exit("make_exactness_summary: %s: unexpected file name" % path)
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            missing = {"method", "configs", "oracle_collide", "oracle_unresolved", "false_negative", "false_positive",
+                       "false_negative_rate", "false_positive_rate", "max_distance_error"} - set(reader.fieldnames or [])
+            if missing:
+                sys.exit("make_exactness_summary: %s: missing columns %s" % (path, ", ".join(sorted(missing))))
+            for r in reader:
+                rows.append([m["scene"], m["set"], m["caps"], r["method"], r["configs"], r["oracle_collide"],
+                             r["oracle_unresolved"], r["false_negative"], r["false_positive"],
+                             fmt_rate(r["false_negative_rate"]), fmt_rate(r["false_positive_rate"]),
+                             fmt_err(r["max_distance_error"])])
+        sources.append(os.path.relpath(path, results.ROOT))
+    stem = os.path.join(results.ROOT, "results", "tables", "exactness_summary")
+    meta = results.provenance(build, extra={"sources": sources})
+    results.write_table(stem, columns, rows, meta,
+                        "Every method against the certified CGAL oracle (cdecom validate): false negatives and "
+                        "positives per scene, configuration set and cap model; distance error to the certified bracket")
+    print("make_exactness_summary: wrote %s.{csv,md,tex,meta.json} from %d summaries" %
+          (os.path.relpath(stem, results.ROOT), len(files)), file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
