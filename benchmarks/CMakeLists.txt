@@ -3,3 +3,21 @@ add_executable(bench_exact bench_exact.cpp)
 target_link_libraries(bench_exact PRIVATE cdecom::io cdecom::core benchmark::benchmark)
 target_compile_definitions(bench_exact PRIVATE CDECOM_DATASETS="${PROJECT_SOURCE_DIR}/datasets")
 cdecom_warnings(bench_exact)
+
+# The harness: every method on the same configurations (Tables I-IV, sweeps, object scaling), and
+# its helper tool (paper configuration search, geometry export for the renders).
+add_library(cdecom_harness STATIC harness.cpp)
+target_link_libraries(cdecom_harness PUBLIC cdecom::io cdecom::core)
+target_compile_definitions(cdecom_harness PRIVATE CDECOM_DATASETS="${PROJECT_SOURCE_DIR}/datasets")
+cdecom_warnings(cdecom_harness)
+
+# decimate.cpp is the one CGAL translation unit of the harness (surface-mesh simplification of the
+# 69k bunny for the object-resolution sweep).
+add_executable(bench_methods bench_methods.cpp decimate.cpp)
+target_link_libraries(bench_methods PRIVATE cdecom_harness cdecom::methods cdecom::groundtruth benchmark::benchmark
+                                            CGAL::CGAL)
+cdecom_warnings(bench_methods)
+
+add_executable(bench_tool bench_tool.cpp)
+target_link_libraries(bench_tool PRIVATE cdecom_harness cdecom::methods)
+cdecom_warnings(bench_tool)

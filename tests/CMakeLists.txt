@@ -20,6 +20,7 @@ if(NOT CDECOM_CORE_ONLY)
   add_subdirectory(io)
   add_subdirectory(baselines)
   add_subdirectory(groundtruth)
+  add_subdirectory(harness)
 endif()
 
 # find_package(cdecom) after cmake --install gives a working cdecom::core.

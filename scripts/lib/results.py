@@ -1,5 +1,7 @@
 """Shared helpers for every generated table: atomic writes, CSV + Markdown + LaTeX, provenance."""
+import csv as csv_module
 import datetime
+import io
 import hashlib
 import json
 import os
@@ -68,13 +70,24 @@ def sha256(path):
     return h.hexdigest()
 
 
+def sha256_of_files(paths):
+    h = hashlib.sha256()
+    for p in paths:
+        h.update(os.path.basename(p).encode() + b"\0" + sha256(p).encode())
+    return h.hexdigest()
+
+
 def _tex_escape(s):
     return str(s).replace("\\", r"\textbackslash{}").replace("_", r"\_").replace("%", r"\%").replace("&", r"\&").replace("#", r"\#")
 
 
 def write_table(stem, columns, rows, meta, caption):
     """Writes STEM.csv (source of truth), STEM.md, STEM.tex and STEM.meta.json, each atomically."""
-    csv = ",".join(columns) + "\n" + "".join(",".join(str(v) for v in r) + "\n" for r in rows)
+    buf = io.StringIO()
+    writer = csv_module.writer(buf, lineterminator="\n")  # quotes cells with commas or quotes
+    writer.writerow(columns)
+    writer.writerows([[str(v) for v in r] for r in rows])
+    csv = buf.getvalue()
     md = "| " + " | ".join(columns) + " |\n|" + "---|" * len(columns) + "\n"
     md += "".join("| " + " | ".join(str(v) for v in r) + " |\n" for r in rows)
     tex = "\\begin{tabular}{" + "l" * len(columns) + "}\n\\hline\n"

@@ -1,0 +1,4 @@
+# The benchmark pipeline at smoke size: shards, merge, tables, plots, and the output check.
+add_test(NAME Harness.SmokePipeline
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_pipeline.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Harness.SmokePipeline PROPERTIES TIMEOUT 300)
