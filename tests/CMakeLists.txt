@@ -20,6 +20,7 @@ if(NOT CDECOM_CORE_ONLY)
   add_subdirectory(io)
   add_subdirectory(baselines)
   add_subdirectory(groundtruth)
+  add_subdirectory(report)
   add_subdirectory(harness)
 endif()
 
