@@ -141,11 +141,17 @@ void BM_Kernel(benchmark::State& state) {
                     c + 0.05 * Vec3(u(rng), u(rng), u(rng))});
   }
   std::size_t k = 0;
+  std::vector<double> us;
+  us.reserve(1 << 20);
   for (auto _ : state) {
     const std::size_t i = k++ & 4095;
+    const auto t0 = std::chrono::steady_clock::now();
     const SubArcTriangleResult r = distance_subarc_triangle(arcs[i], tris[i][0], tris[i][1], tris[i][2]);
     benchmark::DoNotOptimize(r.distance);
+    if (us.size() < us.capacity())
+      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
+  state.counters["median_us"] = median(us);  // includes two clock reads (about 0.04 µs)
 }
 BENCHMARK(BM_Kernel);
 
