@@ -93,6 +93,18 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
       return n.dot(e01.cross(x - v0)) >= 0 && n.dot(e12.cross(x - v1)) >= 0 &&
              n.dot((v0 - v2).cross(x - v2)) >= 0;
     };
+    // The arc point at a root, its height above the plane and its foot in the plane.
+    struct Foot {
+      Vec3 x, f;
+      double eta;
+    };
+    const auto foot = [&](double lam) {
+      Foot p;
+      p.x = bezier_point(arc, lam);
+      p.eta = n.dot(p.x - v0);
+      p.f = p.x - p.eta * n;
+      return p;
+    };
     const Vec3 d[3] = {arc.B0 - v0, arc.B1 - v0, arc.B2 - v0};
     const double h[3] = {n.dot(d[0]), n.dot(d[1]), n.dot(d[2])};
 
@@ -104,20 +116,18 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
       BernsteinRoots roots;
       bernstein_roots(c, m, 2, roots);
       for (int k = 0; k < roots.count; ++k) {
-        const Vec3 x = bezier_point(arc, roots.root[k]);
-        const double eta = n.dot(x - v0);
-        const Vec3 f = x - eta * n;
-        if (!inside(f)) continue;
+        const Foot p = foot(roots.root[k]);
+        if (!inside(p.f)) continue;
         // A height at rounding level is a crossing: exact answer 0, nothing can be smaller.
-        if (std::abs(eta) <= 64 * kUnitRoundoff * (norm1(x) + norm1(v0))) {
+        if (std::abs(p.eta) <= 64 * kUnitRoundoff * (norm1(p.x) + norm1(v0))) {
           SubArcTriangleResult r;
           r.distance = 0;
           r.lambda = roots.root[k];
-          r.on_arc = x;
-          r.on_triangle = f;
+          r.on_arc = p.x;
+          r.on_triangle = p.f;
           return r;
         }
-        best.offer(std::abs(eta), roots.root[k], x, f);
+        best.offer(std::abs(p.eta), roots.root[k], p.x, p.f);
       }
     }
 
@@ -130,10 +140,8 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
       BernsteinRoots roots;
       bernstein_roots(c, m, 2, roots);
       for (int k = 0; k < roots.count; ++k) {
-        const Vec3 x = bezier_point(arc, roots.root[k]);
-        const double eta = n.dot(x - v0);
-        const Vec3 f = x - eta * n;
-        if (inside(f)) best.offer(std::abs(eta), roots.root[k], x, f);
+        const Foot p = foot(roots.root[k]);
+        if (inside(p.f)) best.offer(std::abs(p.eta), roots.root[k], p.x, p.f);
       }
     }
   }
