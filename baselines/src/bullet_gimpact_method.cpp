@@ -1,6 +1,7 @@
 // bullet-gimpact:N (see the header). Bullet is the double-precision build (bullet-float64.pc
 // defines BT_USE_DOUBLE_PRECISION), so btScalar is double and our vertex arrays are used in place.
 #include "bullet_gimpact_method.h"
+#include "method_factories.h"
 
 #include <btBulletCollisionCommon.h>
 #include <BulletCollision/Gimpact/btGImpactCollisionAlgorithm.h>
@@ -9,7 +10,6 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "cdecom/error.h"
 #include "cdecom/methods/arm_tessellation.h"
 
 #ifndef BT_USE_DOUBLE_PRECISION
@@ -116,8 +116,7 @@ const btGImpactMeshShape* BulletGImpactMethod::object_shape() const {
 
 std::unique_ptr<Method> make_bullet_gimpact_method(const std::string& name, int n, bool has_resolution, CapModel caps) {
   if (name != "bullet-gimpact") return nullptr;
-  if (!has_resolution) throw InputError("--method bullet-gimpact: give triangles per section, e.g. bullet-gimpact:2000");
-  if (n < 24) throw InputError("--method bullet-gimpact:" + std::to_string(n) + ": need at least 24 triangles per section");
+  require_resolution(name, n, has_resolution, 24, "triangles", 2000);
   return std::make_unique<BulletGImpactMethod>(n, caps);
 }
 

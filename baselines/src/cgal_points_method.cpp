@@ -1,5 +1,6 @@
 // cgal-points:N (see the header for the covering radii and what they guarantee).
 #include "cgal_points_method.h"
+#include "method_factories.h"
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -216,8 +217,7 @@ std::size_t CgalPointsMethod::object_bytes() const {
 
 std::unique_ptr<Method> make_cgal_points_method(const std::string& name, int n, bool has_resolution, CapModel caps) {
   if (name != "cgal-points") return nullptr;
-  if (!has_resolution) throw InputError("--method cgal-points: give points per section, e.g. cgal-points:2000");
-  if (n < 24) throw InputError("--method cgal-points:" + std::to_string(n) + ": need at least 24 points per section");
+  require_resolution(name, n, has_resolution, 24, "points", 2000);
   return std::make_unique<CgalPointsMethod>(n, caps);
 }
 

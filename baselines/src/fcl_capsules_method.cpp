@@ -1,5 +1,6 @@
 // fcl-capsules:K (see fcl_capsules_method.h).
 #include "fcl_capsules_method.h"
+#include "method_factories.h"
 
 #include <algorithm>
 #include <limits>
@@ -92,9 +93,7 @@ class FclCapsulesMethod final : public Method {
 
 std::unique_ptr<Method> make_fcl_capsules_method(const std::string& name, int k, bool has_resolution, CapModel caps) {
   if (name != "fcl-capsules") return nullptr;
-  if (!has_resolution)
-    throw InputError("--method 'fcl-capsules': give the capsules per section after a colon, e.g. fcl-capsules:16");
-  if (k < 1) throw InputError("--method 'fcl-capsules:" + std::to_string(k) + "': needs at least 1 capsule per section");
+  require_resolution(name, k, has_resolution, 1, "capsules", 16);
   return std::make_unique<FclCapsulesMethod>(k, caps);
 }
 

@@ -1,5 +1,6 @@
 // fcl-mesh:N (see fcl_mesh_method.h).
 #include "fcl_mesh_method.h"
+#include "method_factories.h"
 
 #include <algorithm>
 #include <limits>
@@ -64,11 +65,7 @@ class FclMeshMethod final : public Method {
 
 std::unique_ptr<Method> make_fcl_mesh_method(const std::string& name, int n, bool has_resolution, CapModel caps) {
   if (name != "fcl-mesh") return nullptr;
-  if (!has_resolution)
-    throw InputError("--method 'fcl-mesh': give the triangles per section after a colon, e.g. fcl-mesh:2000");
-  if (n < kMinTriangles)
-    throw InputError("--method 'fcl-mesh:" + std::to_string(n) + "': needs at least " +
-                     std::to_string(kMinTriangles) + " triangles per section to form a tube");
+  require_resolution(name, n, has_resolution, kMinTriangles, "triangles", 2000);
   return std::make_unique<FclMeshMethod>(n, caps);
 }
 

@@ -15,6 +15,12 @@ using MethodFactory = std::unique_ptr<Method> (*)(const std::string& name, int n
                                                   CapModel caps);
 
 std::vector<MethodFactory> method_factories();
+
+// The resolution rule every baseline family shares: `name:N` with N ≥ minimum. `unit` names what N
+// counts ("triangles", "points", "capsules"); `example` is a typical N for the message. Throws
+// InputError naming the spec and the rule.
+void require_resolution(const std::string& name, int n, bool has_resolution, int minimum, const std::string& unit,
+                        int example);
 std::vector<std::string> baseline_method_names();  // for the "known methods" message, e.g. "fcl-mesh:N"
 
 }  // namespace cdecom

@@ -1,5 +1,6 @@
 // ode-opcode:N (see the header).
 #include "ode_opcode_method.h"
+#include "method_factories.h"
 
 #include <ode/ode.h>
 
@@ -91,8 +92,7 @@ std::size_t OdeOpcodeMethod::object_bytes() const { return object_ ? object_->by
 
 std::unique_ptr<Method> make_ode_opcode_method(const std::string& name, int n, bool has_resolution, CapModel caps) {
   if (name != "ode-opcode") return nullptr;
-  if (!has_resolution) throw InputError("--method ode-opcode: give triangles per section, e.g. ode-opcode:2000");
-  if (n < 24) throw InputError("--method ode-opcode:" + std::to_string(n) + ": need at least 24 triangles per section");
+  require_resolution(name, n, has_resolution, 24, "triangles", 2000);
   ensure_ode();
   if (!dCheckConfiguration("ODE_EXT_trimesh") || !dCheckConfiguration("ODE_EXT_opcode"))
     throw InputError("--method ode-opcode: this ODE's trimesh collider is not OPCODE (" + std::string(dGetConfiguration()) + ")");
