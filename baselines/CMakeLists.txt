@@ -6,7 +6,7 @@ add_library(cdecom_methods src/make_method.cpp src/method_factories.cpp src/exac
 add_library(cdecom::methods ALIAS cdecom_methods)
 target_include_directories(cdecom_methods PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(cdecom_methods PUBLIC cdecom::core)
+target_link_libraries(cdecom_methods PUBLIC cdecom::core cdecom::io)
 cdecom_warnings(cdecom_methods)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/fcl.cmake OPTIONAL)

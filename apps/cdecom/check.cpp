@@ -29,6 +29,7 @@ int check(int argc, char** argv) {
   const LoadedMesh mesh = load_mesh(opts.require("--mesh"), pose);
   const std::vector<ConfigurationRow> rows = load_configuration_table(opts.require("--configs"), arm, caps);
 
+  method->prepare_arm(arm);
   method->prepare(mesh.mesh);
   std::ostringstream out;
   out << "config,collision,distance,seconds\n";

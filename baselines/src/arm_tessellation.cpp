@@ -12,112 +12,213 @@ namespace cdecom {
 namespace {
 const double kPi = std::acos(-1.0);
 
+// Where the generator writes: appending a new mesh (vertices and triangles), or overwriting the
+// vertices of an existing one in the same order (triangles == nullptr).
+struct Sink {
+  std::vector<Vec3>& vertices;
+  std::vector<std::array<int, 3>>* triangles;
+  std::size_t cursor = 0;
+
+  int put(const Vec3& p) {
+    if (triangles) {
+      vertices.push_back(p);
+    } else {
+      if (cursor >= vertices.size()) throw std::logic_error("update_tessellation: mesh smaller than its layout");
+      vertices[cursor] = p;
+    }
+    return static_cast<int>(cursor++);
+  }
+  void triangle(int a, int b, int c) {
+    if (triangles) triangles->push_back({a, b, c});
+  }
+};
+
 // Ring of `m` vertices of radius r around the backbone in frame F (x, y span the normal disc),
 // starting at angle `offset` so rings of consecutive sections line up.
-int add_ring(TriangleMesh& mesh, const Frame& F, double r, int m, double offset) {
-  const int first = static_cast<int>(mesh.vertices.size());
+int add_ring(Sink& out, const Frame& F, double r, int m, double offset) {
+  int first = -1;
   for (int k = 0; k < m; ++k) {
     const double a = offset + 2 * kPi * k / m;
-    mesh.vertices.push_back(F.translation() + r * (std::cos(a) * F.linear().col(0) + std::sin(a) * F.linear().col(1)));
+    const int v = out.put(F.translation() + r * (std::cos(a) * F.linear().col(0) + std::sin(a) * F.linear().col(1)));
+    if (k == 0) first = v;
   }
   return first;
 }
 
 // Quads between two rings of m vertices, outward when ring b follows ring a along the tangent.
-void connect(TriangleMesh& mesh, int a, int b, int m) {
+void connect(Sink& out, int a, int b, int m) {
   for (int k = 0; k < m; ++k) {
     const int k1 = (k + 1) % m;
-    mesh.triangles.push_back({a + k, a + k1, b + k1});
-    mesh.triangles.push_back({a + k, b + k1, b + k});
+    out.triangle(a + k, a + k1, b + k1);
+    out.triangle(a + k, b + k1, b + k);
   }
 }
 
 // Fan from a ring to a point; `forward` when the point lies ahead of the ring along the tangent.
-void fan(TriangleMesh& mesh, int ring, int m, const Vec3& apex, bool forward) {
-  const int c = static_cast<int>(mesh.vertices.size());
-  mesh.vertices.push_back(apex);
+void fan(Sink& out, int ring, int m, const Vec3& apex, bool forward) {
+  const int c = out.put(apex);
   for (int k = 0; k < m; ++k) {
     const int k1 = (k + 1) % m;
     if (forward)
-      mesh.triangles.push_back({c, ring + k, ring + k1});
+      out.triangle(c, ring + k, ring + k1);
     else
-      mesh.triangles.push_back({c, ring + k1, ring + k});
+      out.triangle(c, ring + k1, ring + k);
   }
 }
 
 // Hemisphere of radius w at frame F (centre F.translation()), bulging along `sign`·z, from the
 // equator ring `ring` (angle offset `offset`) to a pole; `bands` latitude bands.
-void hemisphere(TriangleMesh& mesh, const Frame& F, double w, int m, double offset, int ring, int bands,
-                double sign) {
+void hemisphere(Sink& out, const Frame& F, double w, int m, double offset, int ring, int bands, double sign) {
   int prev = ring;
   for (int b = 1; b < bands; ++b) {
     const double lat = 0.5 * kPi * b / bands;
     Frame G = F;
     G.translation() = F.translation() + sign * w * std::sin(lat) * F.linear().col(2);
-    const int next = add_ring(mesh, G, w * std::cos(lat), m, offset);
+    const int next = add_ring(out, G, w * std::cos(lat), m, offset);
     if (sign > 0)
-      connect(mesh, prev, next, m);
+      connect(out, prev, next, m);
     else
-      connect(mesh, next, prev, m);
+      connect(out, next, prev, m);
     prev = next;
   }
-  fan(mesh, prev, m, F.translation() + sign * w * F.linear().col(2), sign > 0);
+  fan(out, prev, m, F.translation() + sign * w * F.linear().col(2), sign > 0);
 }
 
-}  // namespace
-
-TessellationLayout tessellation_layout(const Arm& arm, int n) {
-  if (n < 24) throw InputError("tessellation: " + std::to_string(n) + " triangles per section is too few to form a tube (need >= 24)");
-  const Section& s = arm.sections.front();
-  // Square cells: 2·m·r = n and s/r = 2πw/m  ⇒  m = sqrt(n π w / s).
-  TessellationLayout l;
-  l.segments = std::max(6, static_cast<int>(std::lround(std::sqrt(n * kPi * s.w / s.s))));
-  l.rings_per_section = std::max(2, static_cast<int>(std::lround(n / (2.0 * l.segments))));
-  return l;
+void check_layout(const Arm& arm, const TessellationLayout& l) {
+  if (arm.sections.size() != l.rings.size())
+    throw InputError("tessellation: the configuration has " + std::to_string(arm.sections.size()) +
+                     " sections, the arm's layout " + std::to_string(l.rings.size()));
+  for (std::size_t i = 0; i < arm.sections.size(); ++i)
+    if (arm.sections[i].w != l.radii[i])
+      throw InputError("tessellation: section " + std::to_string(i + 1) + " has radius " +
+                       std::to_string(arm.sections[i].w) + ", the arm's layout " + std::to_string(l.radii[i]));
 }
 
-TriangleMesh tessellate_arm(const Arm& arm, CapModel caps, int n) {
-  validate_arm(arm, caps);
-  const TessellationLayout layout = tessellation_layout(arm, n);
+// The one generator behind tessellate_arm and update_tessellation: the same vertices in the same
+// order, triangles only when making a new mesh.
+void generate(const Arm& arm, const TessellationLayout& layout, Sink& out) {
+  validate_arm(arm, layout.caps);
+  check_layout(arm, layout);
   const int m = layout.segments;
   const ArmFrames frames = forward_kinematics(arm);
-  TriangleMesh mesh;
   double offset = 0;  // keeps ring k of every section on the same world direction at a joint
   int previous_end = -1;
   for (std::size_t i = 0; i < arm.sections.size(); ++i) {
     const Section& sec = arm.sections[i];
     offset -= sec.phi;
-    const int rings = std::max(2, static_cast<int>(std::lround(layout.rings_per_section * sec.s / arm.sections[0].s)));
+    const int rings = layout.rings[i];
     const Frame& F = frames.start[i];
-    int ring = add_ring(mesh, F, sec.w, m, offset);
-    if (caps == CapModel::round) {
-      hemisphere(mesh, F, sec.w, m, offset, ring, std::max(2, m / 4), -1.0);
-    } else if (previous_end < 0) {
-      fan(mesh, ring, m, F.translation(), false);  // base disc
-    } else if (arm.sections[i - 1].w == sec.w) {
-      // Same radius: reuse the previous section's end ring (identical positions up to rounding).
-      mesh.vertices.resize(mesh.vertices.size() - m);
-      ring = previous_end;
+    int ring;
+    if (layout.caps == CapModel::flat && previous_end >= 0 && arm.sections[i - 1].w == sec.w) {
+      ring = previous_end;  // same radius: the previous section's end ring is this one's start
     } else {
-      // Radius step: the annulus in H_{i−1} belongs to the larger cap (design note §2 "Joints").
-      // From the previous ring to this one it faces +z when the previous section is the larger
-      // one and −z otherwise, which is outward in both cases.
-      connect(mesh, previous_end, ring, m);
+      ring = add_ring(out, F, sec.w, m, offset);
+      if (layout.caps == CapModel::round) {
+        hemisphere(out, F, sec.w, m, offset, ring, layout.cap_bands, -1.0);
+      } else if (previous_end < 0) {
+        fan(out, ring, m, F.translation(), false);  // base disc
+      } else {
+        // Radius step: the annulus in H_{i−1} belongs to the larger cap (design note §2 "Joints").
+        // From the previous ring to this one it faces +z when the previous section is the larger
+        // one and −z otherwise, which is outward in both cases.
+        connect(out, previous_end, ring, m);
+      }
     }
     for (int j = 1; j <= rings; ++j) {
       const Frame G = F * arc_transform(sec.kappa, sec.s * j / rings);
-      const int next = add_ring(mesh, G, sec.w, m, offset);
-      connect(mesh, ring, next, m);
+      const int next = add_ring(out, G, sec.w, m, offset);
+      connect(out, ring, next, m);
       ring = next;
     }
-    if (caps == CapModel::round) {
-      hemisphere(mesh, frames.tip[i], sec.w, m, offset, ring, std::max(2, m / 4), 1.0);
+    if (layout.caps == CapModel::round) {
+      hemisphere(out, frames.tip[i], sec.w, m, offset, ring, layout.cap_bands, 1.0);
     } else if (i + 1 == arm.sections.size()) {
-      fan(mesh, ring, m, frames.tip[i].translation(), true);  // tip disc
+      fan(out, ring, m, frames.tip[i].translation(), true);  // tip disc
     }
     previous_end = ring;
   }
+}
+
+TessellationLayout make_layout(const std::vector<double>& radii, const std::vector<double>& lengths, CapModel caps,
+                               int n) {
+  if (n < 24)
+    throw InputError("tessellation: " + std::to_string(n) + " triangles per section is too few to form a tube (need >= 24)");
+  TessellationLayout l;
+  l.caps = caps;
+  l.radii = radii;
+  // Square cells on section 1 at length L₁: 2·m·rings = n and L₁/rings = 2πw/m  ⇒  m = √(n π w / L₁).
+  l.segments = std::max(6, static_cast<int>(std::lround(std::sqrt(n * kPi * radii[0] / lengths[0]))));
+  const int rings1 = std::max(2, static_cast<int>(std::lround(n / (2.0 * l.segments))));
+  for (double L : lengths) l.rings.push_back(std::max(2, static_cast<int>(std::lround(rings1 * L / lengths[0]))));
+  l.cap_bands = std::max(2, l.segments / 4);
+  return l;
+}
+
+}  // namespace
+
+TessellationLayout tessellation_layout(const ArmDescription& arm, CapModel caps, int n) {
+  if (arm.sections.empty()) throw InputError("tessellation: the arm has no sections");
+  std::vector<double> radii, lengths;
+  for (std::size_t i = 0; i < arm.sections.size(); ++i) {
+    const SectionShape& s = arm.sections[i];
+    if (!(s.radius > 0) || !s.length_max || !(*s.length_max > 0))
+      throw InputError("tessellation: sections[" + std::to_string(i) + "] needs a radius and a length_max > 0");
+    radii.push_back(s.radius);
+    lengths.push_back(*s.length_max);
+  }
+  return make_layout(radii, lengths, caps, n);
+}
+
+TessellationLayout tessellation_layout(const Arm& arm, CapModel caps, int n) {
+  validate_arm(arm, caps);
+  std::vector<double> radii, lengths;
+  for (const Section& s : arm.sections) {
+    radii.push_back(s.w);
+    lengths.push_back(s.s);
+  }
+  return make_layout(radii, lengths, caps, n);
+}
+
+TriangleMesh tessellate_arm(const Arm& arm, const TessellationLayout& layout) {
+  TriangleMesh mesh;
+  Sink out{mesh.vertices, &mesh.triangles};
+  generate(arm, layout, out);
   return mesh;
+}
+
+void update_tessellation(const Arm& arm, const TessellationLayout& layout, std::vector<Vec3>& vertices) {
+  Sink out{vertices, nullptr};
+  generate(arm, layout, out);
+  if (out.cursor != vertices.size()) throw std::logic_error("update_tessellation: mesh larger than its layout");
+}
+
+TriangleMesh tessellate_arm(const Arm& arm, CapModel caps, int n) {
+  return tessellate_arm(arm, tessellation_layout(arm, caps, n));
+}
+
+void TessellatedArm::set_description(const ArmDescription& arm) {
+  // An arm given without length ranges (they are optional) leaves the layout to the first configuration.
+  has_layout_ = false;
+  for (const SectionShape& s : arm.sections)
+    if (!s.length_max) return;
+  layout_ = tessellation_layout(arm, caps_, n_);
+  has_layout_ = true;
+}
+
+void TessellatedArm::ensure_layout(const Arm& arm) {
+  if (has_layout_) return;
+  layout_ = tessellation_layout(arm, caps_, n_);
+  has_layout_ = true;
+}
+
+TriangleMesh TessellatedArm::tessellate(const Arm& arm) {
+  ensure_layout(arm);
+  return tessellate_arm(arm, layout_);
+}
+
+void TessellatedArm::move(const Arm& arm, std::vector<Vec3>& vertices) {
+  ensure_layout(arm);
+  update_tessellation(arm, layout_, vertices);
 }
 
 }  // namespace cdecom

@@ -41,6 +41,7 @@ struct BulletGImpactMethod::Body {
   std::unique_ptr<btTriangleIndexVertexArray> arrays;
   std::unique_ptr<btGImpactMeshShape> shape;
   btCollisionObject object;
+  Eigen::AlignedBox3d built_box;  // the vertices' box when the tree was built
 
   explicit Body(TriangleMesh m) : mesh(std::move(m)) {
     btIndexedMesh im;
@@ -59,7 +60,23 @@ struct BulletGImpactMethod::Body {
     shape->setMargin(0);
     shape->updateBound();
     object.setCollisionShape(shape.get());
+    built_box = bounding_box(mesh);
   }
+
+  // After the vertices moved in place: refits the tree and returns true, or returns false (tree
+  // untouched) when the mesh left the quantization box, which GImpact's build makes 1 unit larger
+  // than built_box on every side (btGImpactQuantizedBvh::calc_quantization's default margin);
+  // a small allowance stays for rounding.
+  bool refit() {
+    Eigen::AlignedBox3d limit = built_box;
+    limit.min().array() -= kQuantizationMargin;
+    limit.max().array() += kQuantizationMargin;
+    if (!limit.contains(bounding_box(mesh))) return false;
+    shape->postUpdate();
+    shape->updateBound();
+    return true;
+  }
+  static constexpr double kQuantizationMargin = 1.0 - 1e-6;
 
   std::size_t bytes() const {
     std::size_t b = mesh.bytes();
@@ -83,17 +100,25 @@ struct FirstContact : btCollisionWorld::ContactResultCallback {
 
 }  // namespace
 
-BulletGImpactMethod::BulletGImpactMethod(int n, CapModel caps) : n_(n), caps_(caps), world_(std::make_unique<World>()) {}
+BulletGImpactMethod::BulletGImpactMethod(int n, CapModel caps, HierarchyUpdate update)
+    : n_(n), caps_(caps), update_(update), tessellation_(caps, n), world_(std::make_unique<World>()) {}
 
 BulletGImpactMethod::~BulletGImpactMethod() = default;
 
-std::string BulletGImpactMethod::name() const { return "bullet-gimpact:" + std::to_string(n_); }
+std::string BulletGImpactMethod::name() const {
+  return "bullet-gimpact:" + std::to_string(n_) + (update_ == HierarchyUpdate::refit ? ":refit" : "");
+}
 
 void BulletGImpactMethod::prepare(const TriangleMesh& object) { object_ = std::make_unique<Body>(object); }
 
 void BulletGImpactMethod::set_configuration(const Arm& arm) {
+  if (update_ == HierarchyUpdate::refit && arm_) {
+    tessellation_.move(arm, arm_->mesh.vertices, [this] { arm_.reset(); });  // Bullet reads these arrays in place
+    if (arm_->refit()) return;
+    ++refit_fallbacks_;
+  }
   arm_.reset();  // before the new build, so peak memory is one arm
-  arm_ = std::make_unique<Body>(tessellate_arm(arm, caps_, n_));
+  arm_ = std::make_unique<Body>(tessellation_.tessellate(arm));
 }
 
 bool BulletGImpactMethod::collide() {
@@ -114,10 +139,12 @@ const btGImpactMeshShape* BulletGImpactMethod::object_shape() const {
   return object_ ? object_->shape.get() : nullptr;
 }
 
-std::unique_ptr<Method> make_bullet_gimpact_method(const std::string& name, int n, bool has_resolution, CapModel caps) {
-  if (name != "bullet-gimpact") return nullptr;
-  require_resolution(name, n, has_resolution, 24, "triangles", 2000);
-  return std::make_unique<BulletGImpactMethod>(n, caps);
+std::unique_ptr<Method> make_bullet_gimpact_method(const MethodSpec& spec, CapModel caps) {
+  if (spec.family != "bullet-gimpact") return nullptr;
+  require_resolution(spec, 24, "triangles", 2000);
+  const std::vector<std::string> options = choose_options(spec, {{"rebuild", "refit"}});
+  return std::make_unique<BulletGImpactMethod>(spec.resolution, caps,
+                                               options[0] == "refit" ? HierarchyUpdate::refit : HierarchyUpdate::rebuild);
 }
 
 }  // namespace cdecom

@@ -13,7 +13,7 @@ std::string ExactMethod::name() const {
 
 void ExactMethod::prepare(const TriangleMesh& object) { object_ = prepare_object(object); }
 
-void ExactMethod::set_configuration(const Arm& arm) { prepare_arm(arm, caps_, arm_); }
+void ExactMethod::set_configuration(const Arm& arm) { cdecom::prepare_arm(arm, caps_, arm_); }
 
 bool ExactMethod::collide() { return cdecom::collide(arm_, object_, options_); }
 

@@ -91,10 +91,11 @@ class FclCapsulesMethod final : public Method {
 
 }  // namespace
 
-std::unique_ptr<Method> make_fcl_capsules_method(const std::string& name, int k, bool has_resolution, CapModel caps) {
-  if (name != "fcl-capsules") return nullptr;
-  require_resolution(name, k, has_resolution, 1, "capsules", 16);
-  return std::make_unique<FclCapsulesMethod>(k, caps);
+std::unique_ptr<Method> make_fcl_capsules_method(const MethodSpec& spec, CapModel caps) {
+  if (spec.family != "fcl-capsules") return nullptr;
+  require_resolution(spec, 1, "capsules", 16);
+  choose_options(spec, {});
+  return std::make_unique<FclCapsulesMethod>(spec.resolution, caps);
 }
 
 }  // namespace cdecom

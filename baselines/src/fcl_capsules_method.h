@@ -17,7 +17,9 @@
 
 namespace cdecom {
 
+struct MethodSpec;  // method_factories.h
+
 // MethodFactory for "fcl-capsules:K" (K ≥ 1). InputError for "fcl-capsules" without K.
-std::unique_ptr<Method> make_fcl_capsules_method(const std::string& name, int k, bool has_resolution, CapModel caps);
+std::unique_ptr<Method> make_fcl_capsules_method(const MethodSpec& spec, CapModel caps);
 
 }  // namespace cdecom

@@ -1,4 +1,4 @@
-// fcl-mesh:N (see fcl_mesh_method.h).
+// fcl-mesh:N[:BV][:rebuild|refit] (see fcl_mesh_method.h).
 #include "fcl_mesh_method.h"
 #include "method_factories.h"
 
@@ -18,19 +18,33 @@ namespace {
 
 constexpr int kMinTriangles = 24;  // tessellation_layout's minimum for a tube
 
+template <typename BV>
 class FclMeshMethod final : public Method {
  public:
-  FclMeshMethod(int triangles_per_section, CapModel caps) : n_(triangles_per_section), caps_(caps) {}
+  FclMeshMethod(int triangles_per_section, CapModel caps, HierarchyUpdate update, std::string bv_name)
+      : n_(triangles_per_section), caps_(caps), update_(update), bv_name_(std::move(bv_name)),
+        tessellation_(caps, triangles_per_section) {}
 
-  std::string name() const override { return "fcl-mesh:" + std::to_string(n_); }
+  std::string name() const override {
+    return "fcl-mesh:" + std::to_string(n_) + (bv_name_ == "obbrss" ? "" : ":" + bv_name_) +
+           (update_ == HierarchyUpdate::refit ? ":refit" : "");
+  }
 
-  void prepare(const TriangleMesh& object) override { object_ = make_fcl_bvh(object); }
+  void prepare(const TriangleMesh& object) override { object_ = make_fcl_model<BV>(object); }
+  void prepare_arm(const ArmDescription& arm) override { tessellation_.set_description(arm); }
 
-  // A new model every time: the arm deforms, so nothing of the last build is valid (and FCL's
-  // refit would give wrong distances). Tessellation and build are both part of the timed cost.
+  // rebuild: a new tessellation and a new model; refit: the same model's vertices moved and its
+  // nodes refit top-down. Both are part of the timed cost.
   void set_configuration(const Arm& arm) override {
-    arm_.reset();  // an invalid arm (InputError) must not leave the last configuration's answers
-    arm_ = make_fcl_bvh(tessellate_arm(arm, caps_, n_));
+    if (update_ == HierarchyUpdate::refit && arm_) {
+      tessellation_.move(arm, vertices_, [this] { arm_.reset(); });
+      refit_fcl_model_top_down(*arm_, vertices_);
+      return;
+    }
+    arm_.reset();
+    const TriangleMesh mesh = tessellation_.tessellate(arm);
+    arm_ = make_fcl_model<BV>(mesh);
+    if (update_ == HierarchyUpdate::refit) vertices_ = mesh.vertices;
   }
 
   // Triangle against triangle: surfaces only, so an arm wholly inside a closed object is missed.
@@ -51,22 +65,37 @@ class FclMeshMethod final : public Method {
     return std::max(0.0, result.min_distance);
   }
 
-  std::size_t model_bytes() const override { return fcl_bvh_bytes(arm_.get()); }
-  std::size_t object_bytes() const override { return fcl_bvh_bytes(object_.get()); }
+  std::size_t model_bytes() const override { return fcl_model_bytes(arm_.get()); }
+  std::size_t object_bytes() const override { return fcl_model_bytes(object_.get()); }
 
  private:
   static inline const fcl::Transform3<double> kIdentity = fcl::Transform3<double>::Identity();
   int n_;
   CapModel caps_;
-  std::shared_ptr<FclBvh> object_, arm_;  // both in world coordinates
+  HierarchyUpdate update_;
+  std::string bv_name_;
+  TessellatedArm tessellation_;
+  std::vector<Vec3> vertices_;  // refit: the arm's vertices, moved in place
+  std::shared_ptr<FclModel<BV>> object_, arm_;  // both in world coordinates
 };
+
+template <typename BV>
+std::unique_ptr<Method> make(int n, CapModel caps, HierarchyUpdate update, const std::string& bv) {
+  return std::make_unique<FclMeshMethod<BV>>(n, caps, update, bv);
+}
 
 }  // namespace
 
-std::unique_ptr<Method> make_fcl_mesh_method(const std::string& name, int n, bool has_resolution, CapModel caps) {
-  if (name != "fcl-mesh") return nullptr;
-  require_resolution(name, n, has_resolution, kMinTriangles, "triangles", 2000);
-  return std::make_unique<FclMeshMethod>(n, caps);
+std::unique_ptr<Method> make_fcl_mesh_method(const MethodSpec& spec, CapModel caps) {
+  if (spec.family != "fcl-mesh") return nullptr;
+  require_resolution(spec, kMinTriangles, "triangles", 2000);
+  const std::vector<std::string> o = choose_options(spec, {{"obbrss", "aabb", "rss", "kios"}, {"rebuild", "refit"}});
+  const HierarchyUpdate update = o[1] == "refit" ? HierarchyUpdate::refit : HierarchyUpdate::rebuild;
+  const int n = spec.resolution;
+  if (o[0] == "aabb") return make<fcl::AABB<double>>(n, caps, update, o[0]);
+  if (o[0] == "rss") return make<fcl::RSS<double>>(n, caps, update, o[0]);
+  if (o[0] == "kios") return make<fcl::kIOS<double>>(n, caps, update, o[0]);
+  return make<fcl::OBBRSS<double>>(n, caps, update, o[0]);
 }
 
 }  // namespace cdecom

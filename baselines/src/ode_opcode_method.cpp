@@ -53,19 +53,25 @@ struct OdeOpcodeMethod::Body {
   Body(const Body&) = delete;
   Body& operator=(const Body&) = delete;
 
-  // ODE does not report OPCODE's tree size: estimated as its quantized no-leaf tree, T−1 nodes of
-  // six 16-bit bounds and two pointers.
+  // ODE does not report OPCODE's tree size. ODE builds OPCODE's non-quantized no-leaf tree
+  // (OPCODE_Model with mNoLeaf, no mQuantized): T − 1 nodes of one float box (centre and extents,
+  // six floats) and two child/primitive words.
   std::size_t bytes() const {
     const std::size_t t = mesh.triangles.size();
-    return mesh.bytes() + (t > 0 ? t - 1 : 0) * (6 * sizeof(std::uint16_t) + 2 * sizeof(void*));
+    return mesh.bytes() + (t > 0 ? t - 1 : 0) * (6 * sizeof(float) + 2 * sizeof(std::uintptr_t));
   }
 };
 
-OdeOpcodeMethod::OdeOpcodeMethod(int n, CapModel caps) : n_(n), caps_(caps) { ensure_ode(); }
+OdeOpcodeMethod::OdeOpcodeMethod(int n, CapModel caps, HierarchyUpdate update)
+    : n_(n), caps_(caps), update_(update), tessellation_(caps, n) {
+  ensure_ode();
+}
 
 OdeOpcodeMethod::~OdeOpcodeMethod() = default;
 
-std::string OdeOpcodeMethod::name() const { return "ode-opcode:" + std::to_string(n_); }
+std::string OdeOpcodeMethod::name() const {
+  return "ode-opcode:" + std::to_string(n_) + (update_ == HierarchyUpdate::refit ? ":refit" : "");
+}
 
 void OdeOpcodeMethod::prepare(const TriangleMesh& object) {
   ensure_ode();
@@ -73,10 +79,14 @@ void OdeOpcodeMethod::prepare(const TriangleMesh& object) {
 }
 
 void OdeOpcodeMethod::set_configuration(const Arm& arm) {
-  TriangleMesh mesh = tessellate_arm(arm, caps_, n_);
   ensure_ode();
+  if (update_ == HierarchyUpdate::refit && arm_) {
+    tessellation_.move(arm, arm_->mesh.vertices, [this] { arm_.reset(); });  // ODE reads these arrays in place
+    dGeomTriMeshDataUpdate(arm_->data);
+    return;
+  }
   arm_.reset();
-  arm_ = std::make_unique<Body>(std::move(mesh));
+  arm_ = std::make_unique<Body>(tessellation_.tessellate(arm));
 }
 
 bool OdeOpcodeMethod::collide() {
@@ -90,13 +100,15 @@ std::size_t OdeOpcodeMethod::model_bytes() const { return arm_ ? arm_->bytes() :
 
 std::size_t OdeOpcodeMethod::object_bytes() const { return object_ ? object_->bytes() : 0; }
 
-std::unique_ptr<Method> make_ode_opcode_method(const std::string& name, int n, bool has_resolution, CapModel caps) {
-  if (name != "ode-opcode") return nullptr;
-  require_resolution(name, n, has_resolution, 24, "triangles", 2000);
+std::unique_ptr<Method> make_ode_opcode_method(const MethodSpec& spec, CapModel caps) {
+  if (spec.family != "ode-opcode") return nullptr;
+  require_resolution(spec, 24, "triangles", 2000);
+  const std::vector<std::string> options = choose_options(spec, {{"rebuild", "refit"}});
   ensure_ode();
   if (!dCheckConfiguration("ODE_EXT_trimesh") || !dCheckConfiguration("ODE_EXT_opcode"))
     throw InputError("--method ode-opcode: this ODE's trimesh collider is not OPCODE (" + std::string(dGetConfiguration()) + ")");
-  return std::make_unique<OdeOpcodeMethod>(n, caps);
+  return std::make_unique<OdeOpcodeMethod>(spec.resolution, caps,
+                                           options[0] == "refit" ? HierarchyUpdate::refit : HierarchyUpdate::rebuild);
 }
 
 }  // namespace cdecom

@@ -1,20 +1,27 @@
 #pragma once
-// ode-opcode:N — the paper's own baseline: Debian's ODE 0.16, whose trimesh collider is OPCODE.
-// The arm tessellated with N triangles per section as a dTriMesh rebuilt per configuration
-// (data + OPCODE tree), against the object as a dTriMesh built once; dCollide asks for one
-// contact. Collision only: crossing surfaces, so an arm wholly inside a closed object is missed.
+// ode-opcode:N[:rebuild|refit] — the paper's own baseline: Debian's ODE 0.16, whose trimesh
+// collider is OPCODE. The arm tessellated with N triangles per section (a fixed topology per arm,
+// arm_tessellation.h) as a dTriMesh against the object as a dTriMesh built once; dCollide asks for
+// one contact. rebuild (the paper's protocol): new mesh data and OPCODE tree per configuration;
+// refit: the vertices moved in place and the tree refit (dGeomTriMeshDataUpdate; OPCODE's
+// no-leaf AABB tree refits bottom-up from the triangles, which is exact for boxes).
+// Collision only: crossing surfaces, so an arm wholly inside a closed object is missed.
 #include <memory>
 
+#include "cdecom/methods/arm_tessellation.h"
 #include "cdecom/methods/method.h"
 
 namespace cdecom {
 
+struct MethodSpec;  // method_factories.h
+
 class OdeOpcodeMethod final : public Method {
  public:
-  OdeOpcodeMethod(int triangles_per_section, CapModel caps);
+  OdeOpcodeMethod(int triangles_per_section, CapModel caps, HierarchyUpdate update = HierarchyUpdate::rebuild);
   ~OdeOpcodeMethod() override;
   std::string name() const override;
   void prepare(const TriangleMesh& object) override;
+  void prepare_arm(const ArmDescription& arm) override { tessellation_.set_description(arm); }
   void set_configuration(const Arm& arm) override;
   bool collide() override;
   std::optional<double> distance() override { return std::nullopt; }
@@ -27,6 +34,8 @@ class OdeOpcodeMethod final : public Method {
  private:
   int n_;
   CapModel caps_;
+  HierarchyUpdate update_;
+  TessellatedArm tessellation_;
   std::unique_ptr<Body> arm_, object_;
 };
 
@@ -35,6 +44,6 @@ std::string ode_configuration();
 
 // The family's factory (MethodFactory): "ode-opcode" with N >= 24, else nullptr. Throws
 // InputError if this ODE has no OPCODE trimesh collider (a GIMPACT build would be another method).
-std::unique_ptr<Method> make_ode_opcode_method(const std::string& name, int n, bool has_resolution, CapModel caps);
+std::unique_ptr<Method> make_ode_opcode_method(const MethodSpec& spec, CapModel caps);
 
 }  // namespace cdecom

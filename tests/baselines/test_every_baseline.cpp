@@ -4,10 +4,14 @@
 // wholly inside a closed object is missed, where exact reports containment); reject bad names.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <string>
 
 #include "baseline_scenes.h"
 #include "cdecom/error.h"
+#include "cdecom/methods/arm_tessellation.h"
 
 using namespace cdecom;
 using namespace cdecom::test;
@@ -105,31 +109,100 @@ INSTANTIATE_TEST_SUITE_P(Baselines, EveryBaseline, ::testing::ValuesIn(kBaseline
                          });
 
 // The tessellated-arm methods: an inscribed coarse mesh misses shallow contacts, a fine one
-// agrees with exact on nearly all of 150 cases placed within ±4 mm of the tube.
+// agrees with exact on all of 150 cases placed within ±4 mm of the tube but those within its own
+// error of contact. A parameter is a family with any options after it ("fcl-mesh:refit"); the
+// resolution is put after the family ("fcl-mesh:100:refit").
 class MeshBaseline : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(MeshBaseline, NearContactDisagreementsShrinkWithResolution) {
-  const std::string family = GetParam();
-  const std::vector<Case> cases = near_contact_cases(150, 0.004, 7);
-  auto exact = make_method("exact", CapModel::flat);
-  auto coarse = make_method(family + ":100", CapModel::flat);
-  auto fine = make_method(family + ":4000", CapModel::flat);
-  int hits = 0;
-  const int d_coarse = disagreements(*coarse, *exact, cases, &hits);
-  const int d_fine = disagreements(*fine, *exact, cases);
-  std::cout << family << " near contact (" << cases.size() << " cases, " << hits << " colliding): " << d_coarse
-            << " disagreements at N=100, " << d_fine << " at N=4000\n";
-  EXPECT_GT(hits, 30);  // the set really straddles contact
-  EXPECT_GT(hits, static_cast<int>(cases.size()) - 120);
-  EXPECT_GT(d_coarse, 0);
-  EXPECT_LT(d_fine, d_coarse);
-  EXPECT_LE(d_fine, static_cast<int>(cases.size()) / 10);
+namespace {
+
+std::string with_resolution(const std::string& variant, int n) {
+  const std::size_t colon = variant.find(':');
+  if (colon == std::string::npos) return variant + ":" + std::to_string(n);
+  return variant.substr(0, colon) + ":" + std::to_string(n) + variant.substr(colon);
 }
 
+// The sections of octarm() with the ranges near_contact_cases draws from, so that every variant
+// fixes the same tessellation layout (from length_max) whatever configuration it sees first.
+ArmDescription near_contact_description() {
+  ArmDescription d;
+  for (const Section& s : octarm().sections) d.sections.push_back({s.w, 0.2, 0.35, 6.0});
+  return d;
+}
+
+// baselines/README.md's bounds for a configuration: contacts shallower than e_in are missed,
+// separations below e_out may be reported as contacts.
+struct TessellationError {
+  double e_in = 0, e_out = 0;
+};
+
+TessellationError tessellation_error(const Arm& arm, const TessellationLayout& layout) {
+  TessellationError e;
+  for (std::size_t i = 0; i < arm.sections.size(); ++i) {
+    const Section& s = arm.sections[i];
+    const double k = std::abs(s.kappa), delta = s.s / layout.rings[i];
+    const double h = k > 0 ? (1 - std::cos(k * delta / 2)) / k : 0.0;  // sagitta of a ring spacing
+    e.e_in = std::max(e.e_in, s.w * (1 - std::cos(std::acos(-1.0) / layout.segments)) + (1 + k * s.w) * h);
+    e.e_out = std::max(e.e_out, (1 - k * s.w) * h);
+  }
+  return e;
+}
+
+}  // namespace
+
+TEST_P(MeshBaseline, NearContactDisagreementsShrinkWithResolution) {
+  const std::string variant = GetParam();
+  const std::vector<Case> cases = near_contact_cases(150, 0.004, 7);
+  const ArmDescription description = near_contact_description();
+  auto exact = make_method("exact", CapModel::flat);
+  auto coarse = make_method(with_resolution(variant, 100), CapModel::flat);
+  auto fine = make_method(with_resolution(variant, 4000), CapModel::flat);
+  for (auto* m : {exact.get(), coarse.get(), fine.get()}) m->prepare_arm(description);
+  const TessellationLayout fine_layout = tessellation_layout(description, CapModel::flat, 4000);
+  int hits = 0, d_coarse = 0, d_fine = 0;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const Case& c = cases[k];
+    for (auto* m : {exact.get(), coarse.get(), fine.get()}) {
+      m->prepare(c.object);
+      m->set_configuration(c.arm);
+    }
+    const bool truth = exact->collide(), f = fine->collide();
+    hits += truth;
+    d_coarse += coarse->collide() != truth;
+    if (f == truth) continue;
+    ++d_fine;
+    // A fine disagreement must lie within the tessellation's error of contact: a miss of a contact
+    // shallower than e_in (the arm thinned by e_in is free), or a false contact closer than e_out.
+    const TessellationError e = tessellation_error(c.arm, fine_layout);
+    if (truth) {
+      Arm thinned = c.arm;
+      for (Section& s : thinned.sections) s.w -= e.e_in;
+      exact->set_configuration(thinned);
+      EXPECT_FALSE(exact->collide()) << "case " << k << ": a contact deeper than e_in = " << e.e_in << " missed";
+    } else {
+      EXPECT_LE(*exact->distance(), e.e_out) << "case " << k << ": a false contact beyond e_out";
+    }
+    std::cout << "  N=4000 disagrees on case " << k << " (exact " << (truth ? "collides" : "free")
+              << "; e_in " << e.e_in << ", e_out " << e.e_out << ")\n";
+  }
+  std::cout << variant << " near contact (" << cases.size() << " cases, " << hits << " colliding): " << d_coarse
+            << " disagreements at N=100, " << d_fine << " at N=4000 (" << fine_layout.segments << " segments around)\n";
+  // Measured: 76 of 150 collide; 39 disagreements at N=100, 3 at N=4000 (cases 92, 142, 147, all
+  // misses of contacts shallower than e_in ≈ 0.14 mm). 0 is not expected at N=4000: e_in / 8 mm of
+  // the ±4 mm band, on the colliding side, is ≈ 1.8 %, i.e. ~2.6 of 150 cases. Every family alike:
+  // the arm mesh is the same.
+  EXPECT_GE(hits, 60);  // the set straddles contact: both sides well populated
+  EXPECT_LE(hits, static_cast<int>(cases.size()) - 60);
+  EXPECT_GE(d_coarse, 30);  // N = 100 cuts mm inside: a large part of the band
+  EXPECT_GT(d_coarse, d_fine);
+  EXPECT_LE(d_fine, 3);
+}
+
+// Tessellated families; a variant with options is added as "family:options" (e.g. "fcl-mesh:refit").
 INSTANTIATE_TEST_SUITE_P(Baselines, MeshBaseline, ::testing::Values("fcl-mesh", "bullet-gimpact", "ode-opcode"),
                          [](const ::testing::TestParamInfo<const char*>& info) {
                            std::string n = info.param;
                            for (char& c : n)
-                             if (c == '-') c = '_';
+                             if (c == '-' || c == ':') c = '_';
                            return n;
                          });

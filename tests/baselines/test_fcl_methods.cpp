@@ -38,11 +38,13 @@ struct MeshBound {
   double e_in = 0, e_out = 0;
 };
 MeshBound mesh_bound(const Arm& arm, CapModel caps, int n) {
-  const TessellationLayout l = tessellation_layout(arm, n);
-  const int m = l.segments, bands = std::max(2, m / 4);
+  // A method given no arm description fixes its layout from the first configuration: this one.
+  const TessellationLayout l = tessellation_layout(arm, caps, n);
+  const int m = l.segments, bands = l.cap_bands;
   MeshBound b;
-  for (const Section& s : arm.sections) {
-    const int rings = std::max(2, static_cast<int>(std::lround(l.rings_per_section * s.s / arm.sections[0].s)));
+  for (std::size_t i = 0; i < arm.sections.size(); ++i) {
+    const Section& s = arm.sections[i];
+    const int rings = l.rings[i];
     const double around = s.w * (1 - std::cos(kPi / m)), along = sagitta(s.kappa, s.s / rings);
     const double cap = caps == CapModel::round ? s.w * (1 - std::cos(kPi / (4 * bands))) : 0.0;
     b.e_in = std::max(b.e_in, around + (1 + std::abs(s.kappa) * s.w) * along + cap);
@@ -210,7 +212,7 @@ TEST(FclMethods, MeshErrorOnStraightTubeMatchesFormulaAndFallsLikeOneOverN) {
       EXPECT_GE(d, -1e-12) << "inscribed: never closer than exact";
       e = std::max(e, d);
     }
-    const int segments = tessellation_layout(arm, n).segments;
+    const int segments = tessellation_layout(arm, CapModel::flat, n).segments;
     const double formula = arm.sections[0].w * (1 - std::cos(kPi / segments));
     EXPECT_GT(e, 0.95 * formula) << "N " << n;
     EXPECT_LT(e, 1.001 * formula + 1e-12) << "N " << n;

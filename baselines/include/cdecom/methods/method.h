@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cdecom/arm.h"
+#include "cdecom/io/arm_description.h"
 #include "cdecom/mesh/triangle_mesh.h"
 
 namespace cdecom {
@@ -18,6 +19,10 @@ class Method {
   virtual std::string name() const = 0;
   // Once per object: the mesh in world coordinates (pose applied), with whether it is closed.
   virtual void prepare(const TriangleMesh& object) = 0;
+  // Once per arm, before its first configuration: what a method may fix for every configuration
+  // of this arm. The tessellated methods fix their mesh topology from the sections' length ranges
+  // (arm_tessellation.h); without this call they fix it from the first configuration they see.
+  virtual void prepare_arm(const ArmDescription& /*arm*/) {}
   // Once per arm configuration: kinematics for exact methods; tessellation + build for meshes.
   virtual void set_configuration(const Arm& arm) = 0;
   virtual bool collide() = 0;
@@ -27,8 +32,8 @@ class Method {
   virtual std::size_t object_bytes() const = 0;  // what it stores of the object
 };
 
-// Makes a method from its --method name ("exact", "paper", ...). Throws InputError for an unknown
-// name or an invalid resolution, listing the known methods.
+// Makes a method from its --method name ("exact", "paper", "fcl-mesh:8000:aabb:refit", ...).
+// Throws InputError for an unknown name, an invalid resolution or option, listing the known methods.
 std::unique_ptr<Method> make_method(const std::string& spec, CapModel caps);
 
 }  // namespace cdecom
