@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "cdecom/error.h"
 #include "cdecom/groundtruth/oracle.h"
+#include "cdecom/kinematics/forward.h"
 #include "cdecom/mesh/procedural.h"
 #include "test_geometry.h"
 
@@ -189,20 +192,64 @@ TEST(Oracle, DeterministicAndValidatesTheArm) {
 }
 
 TEST(Oracle, FlatSeparationNeverBelowRound) {
-  // S^F ⊂ S^R: on the same configuration the flat bracket lies above the round one.
-  const TriangleMesh sphere = make_sphere(Vec3(0.1, 0.05, 0.9), 0.15, 24, 12);
-  const Oracle oracle(sphere, true);
-  for (int k = 0; k < 12; ++k) {
-    const Arm arm = arm_of({{1.0 + 0.3 * k, 0.4, 0.5 * k, 0.05}, {-2.0, 0.3 + 0.02 * k, 1.0, 0.04}});
-    const OracleResult f = oracle.evaluate(arm, CapModel::flat), r = oracle.evaluate(arm, CapModel::round);
-    EXPECT_GE(f.hi, r.lo) << k;
+  // S^F ⊂ S^R, so on the same configuration the flat clearance c_F is never below the round one c_R
+  // (the separations max(0, c) alike). From brackets [lo, hi] ∋ c the one valid consequence is
+  // f.hi ≥ r.lo, which says little while brackets are wide, so both are tightened first (tight()
+  // without the early stop at a collision, so penetrations are bracketed too): then f.hi ≥ r.lo says
+  // the flat value is not below the round one by more than the brackets' widths (≤ 1e-9).
+  OracleOptions o = tight();
+  o.stop_at_collision = false;
+  o.tolerance_abs = 2e-10;  // × L ≈ 2: widths ≤ 1e-9 (1e-12 runs a piercing tip to the sample budget)
+  const double width = 1e-9;
+  int above = 0, equal = 0, only_round_collides = 0, both_collide = 0;
+  auto compare = [&](const TriangleMesh& mesh, const Arm& arm, const std::string& what) -> double {
+    const Oracle oracle(mesh, true);
+    const OracleResult f = oracle.evaluate(arm, CapModel::flat, o), r = oracle.evaluate(arm, CapModel::round, o);
+    std::printf("%-14s flat %-7s c in [%+.12f, %+.12f] | round %-7s c in [%+.12f, %+.12f]\n", what.c_str(),
+                to_string(f.verdict), f.clearance_lo, f.clearance_hi, to_string(r.verdict), r.clearance_lo,
+                r.clearance_hi);
+    EXPECT_NE(f.verdict, Verdict::unresolved) << what;
+    EXPECT_NE(r.verdict, Verdict::unresolved) << what;
+    EXPECT_FALSE(f.contained || r.contained) << what;
+    EXPECT_LE(f.clearance_hi - f.clearance_lo, width) << what;
+    EXPECT_LE(r.clearance_hi - r.clearance_lo, width) << what;
+    EXPECT_GE(f.clearance_hi, r.clearance_lo) << what;  // c_F ≥ c_R, up to the widths
+    EXPECT_GE(f.hi, r.lo) << what;                      // the separations alike
     if (r.verdict == Verdict::free) {
-      EXPECT_EQ(f.verdict, Verdict::free) << k;
+      EXPECT_EQ(f.verdict, Verdict::free) << what;
     }
     if (f.verdict == Verdict::collide) {
-      EXPECT_EQ(r.verdict, Verdict::collide) << k;
+      EXPECT_EQ(r.verdict, Verdict::collide) << what;
+    }
+    only_round_collides += f.verdict == Verdict::free && r.verdict == Verdict::collide;
+    both_collide += f.verdict == Verdict::collide && r.verdict == Verdict::collide;
+    if (f.clearance_lo > r.clearance_hi + width) ++above;  // certainly c_F > c_R: a cap decides
+    else if (std::abs(f.clearance_lo - r.clearance_lo) <= width) ++equal;  // the lateral surface decides
+    return (f.clearance_lo + f.clearance_hi - r.clearance_lo - r.clearance_hi) / 2;
+  };
+  // A sphere the arms stay clear of (nearest at a tip on 4 of the 12 arms, at the side on 8), and
+  // spheres on the tip's tangent, g beyond the tip: the round cap reaches w = 0.04 farther, so
+  // c_R ≈ c_F − w while g > 0, and round alone collides for 0 < g < w; at g < 0 the backbone pierces
+  // the surface and both clearances are −w.
+  const TriangleMesh sphere = make_sphere(Vec3(0.1, 0.05, 0.9), 0.15, 24, 12);
+  for (int k = 0; k < 12; ++k) {
+    const Arm arm = arm_of({{1.0 + 0.3 * k, 0.4, 0.5 * k, 0.05}, {-2.0, 0.3 + 0.02 * k, 1.0, 0.04}});
+    compare(sphere, arm, "far " + std::to_string(k));
+    const Frame tip = forward_kinematics(arm).tip.back();
+    for (double g : {-0.01, 0.02, 0.07}) {
+      const TriangleMesh ahead = make_sphere(tip.translation() + (0.1 + g) * tip.linear().col(2), 0.1, 24, 12);
+      const double diff = compare(ahead, arm, "tip " + std::to_string(k) + " g " + std::to_string(g).substr(0, 5));
+      EXPECT_NEAR(diff, g > 0 ? 0.04 : 0.0, 1e-3) << k << " " << g;  // facets move it by < 1e-3
     }
   }
+  std::printf("c_F > c_R certified on %d, equal on %d; only round collides on %d, both on %d (of 48)\n", above,
+              equal, only_round_collides, both_collide);
+  // Measured (deterministic): every regime is exercised, caps deciding (separation and verdict) and
+  // the lateral surface deciding, free and colliding.
+  EXPECT_EQ(above, 4 + 12 + 12);
+  EXPECT_EQ(equal, 8 + 12);
+  EXPECT_EQ(only_round_collides, 12);
+  EXPECT_EQ(both_collide, 12);
 }
 
 }  // namespace

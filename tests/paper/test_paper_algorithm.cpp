@@ -5,15 +5,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "cdecom/error.h"
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/mesh/procedural.h"
 #include "cdecom/paper/cd_ecom_2012.h"
+#include "cdecom/query/arm_mesh.h"
 
 using namespace cdecom;
 using namespace cdecom::paper;
@@ -492,18 +495,37 @@ TEST(PaperReadings, Procedure1PlaneThroughCentre) {
 
 namespace {
 
+// Distance from the nearest vertex of `face` to the full circle cir_i of a curved section (the arc
+// continued all round): Procedure 3's Fig. 6(d) measures to it, not to the arc.
+double vertex_to_circle(const Frame& F, const Section& S, const Poly& face) {
+  const Vec3 c = F.translation() - F.linear().col(0) / S.kappa, y = F.linear().col(1);
+  const double r = 1 / std::abs(S.kappa);
+  double d = 1e300;
+  for (const Vec3& v : face) {
+    const double h = (v - c).dot(y);
+    d = std::min(d, std::hypot((v - c - h * y).norm() - r, h));
+  }
+  return d;
+}
+
 struct Rates {
   int tp = 0, fn = 0, fp = 0, tn = 0, skipped = 0;
+  int fp_near_circle = 0;  // false alarms with a face vertex within w of cir_i
   std::map<PaperStep, int> fn_by_step, fp_by_step;  // the step that gave the wrong answer
   double fn_rate() const { return tp + fn ? double(fn) / (tp + fn) : 0.0; }
   double fp_rate() const { return fp + tn ? double(fp) / (fp + tn) : 0.0; }
 };
 
+// Uniform in [0, 1) from 53 bits, and a uniform direction by rejection from the cube: unlike the
+// std:: distributions, the same draws on every standard library, so the counts below are portable.
+double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
 Vec3 random_unit(std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  Vec3 v(g(rng), g(rng), g(rng));
-  while (v.norm() < 1e-6) v = Vec3(g(rng), g(rng), g(rng));
-  return v.normalized();
+  for (;;) {
+    const Vec3 v(2 * uniform(rng) - 1, 2 * uniform(rng) - 1, 2 * uniform(rng) - 1);
+    const double n = v.norm();
+    if (n > 1e-3 && n <= 1) return v / n;
+  }
 }
 
 // One random section (kappa == 0 exactly when straight; curved with |Theta| in [lo, hi] * pi,
@@ -511,7 +533,7 @@ Vec3 random_unit(std::mt19937_64& rng) {
 // a centre within 2.5 w of a backbone point, vertices at a log-uniform size from 0.3 w to 2 s.
 Rates random_cases(std::uint64_t seed, int n, bool straight, double lo, double hi) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
+  auto U = [](std::mt19937_64& g) { return uniform(g); };
   Rates r;
   for (int i = 0; i < n; ++i) {
     Section S;
@@ -544,7 +566,10 @@ Rates random_cases(std::uint64_t seed, int n, bool straight, double lo, double h
     if (truth == Truth::collide) (t.collide ? r.tp : r.fn)++;
     else (t.collide ? r.fp : r.tn)++;
     if (truth == Truth::collide && !t.collide) ++r.fn_by_step[t.step];
-    if (truth == Truth::free && t.collide) ++r.fp_by_step[t.step];
+    if (truth == Truth::free && t.collide) {
+      ++r.fp_by_step[t.step];
+      r.fp_near_circle += S.kappa != 0 && vertex_to_circle(F, S, tri) <= S.w;
+    }
   }
   return r;
 }
@@ -557,36 +582,148 @@ void print(const char* name, const Rates& r) {
   for (const auto& [step, count] : r.fp_by_step) std::printf("                  false alarm by %-32s %4d\n", to_string(step), count);
 }
 
+// What one seeded set gave when the bounds were set: counts of outcomes and of the step that
+// answered wrongly. Deterministic (the draws above are spelled out), so the bands are narrow.
+struct Measured {
+  int collisions, fn, free, fp, skipped;
+  std::map<PaperStep, int> fn_by_step, fp_by_step;
+};
+
+// Within a few percent (at least 2 cases, for floating-point flips of borderline cases) of the
+// measured count: a change of the port's behaviour moves these by more.
+void expect_about(int actual, int measured, const std::string& what) {
+  EXPECT_NEAR(actual, measured, std::max(2, 3 * measured / 100)) << what;
+}
+
+void expect_measured(const Rates& r, const Measured& m, const std::string& name) {
+  expect_about(r.tp + r.fn, m.collisions, name + ": true collisions");
+  expect_about(r.fn, m.fn, name + ": missed");
+  expect_about(r.fp + r.tn, m.free, name + ": truly free");
+  expect_about(r.fp, m.fp, name + ": false alarms");
+  expect_about(r.skipped, m.skipped, name + ": skipped");
+  // Every step that gave a wrong answer, and only those, as measured.
+  for (const auto* by : {&r.fn_by_step, &r.fp_by_step}) {
+    const auto& expected = by == &r.fn_by_step ? m.fn_by_step : m.fp_by_step;
+    const std::string kind = by == &r.fn_by_step ? ": missed by " : ": false alarm by ";
+    for (const auto& [step, count] : *by) EXPECT_TRUE(expected.count(step)) << name << kind << to_string(step) << " " << count;
+    for (const auto& [step, count] : expected)
+      expect_about(by->count(step) ? by->at(step) : 0, count, name + kind + to_string(step));
+  }
+}
+
 }  // namespace
 
 TEST(PaperRandom, FalseNegativeAndFalsePositiveRates) {
-  // Design note §3 measured ~28 % missed collisions on curved sections near the arc (most through
-  // Procedure 1, #4a), ~13 % on straight ones (the cap logic, #1) and no false alarms. The bands are
-  // wide because the rates depend on how cases are drawn. False alarms are not quite 0 here: the
-  // literal Fig. 6(d) step of Procedure 3 measures |p'' - v| with p'' on cir_i but not necessarily
-  // on seg_i (the text does not check it), and Procedure 3's pair can sit beyond H_i (#7); both
-  // surface as "Alg 4: p interior" (with the p'' check the prototype reading gives ~0.05 %).
+  // Rates per (section, face) pair, one random section against one random triangle near its arc.
+  // Design note §3 measured ~28 % missed collisions on curved sections (most through Procedure 1,
+  // #4a) and ~13 % on straight ones (the cap logic, #1); here 27.2 % and 10.1 %. False alarms are
+  // not 0: the literal Fig. 6(d) step of Procedure 3 measures |p'' - v| with p'' on cir_i but not
+  // necessarily on seg_i (the text does not check it), and Procedure 3's pair can sit beyond H_i
+  // (#7); both surface as "Alg 4: p interior" (with the p'' check the prototype reading gives ~0.05 %).
+  // Per pair, not the validation table's per whole-arm configuration (teapot: 30.7 % FP, 0.22 % FN):
+  // one section whose circle cir_i, continued past the arc, runs through the object flags many faces
+  // at once (the arm is then a false positive), and a collision is missed only if all of its ~160
+  // colliding pairs are (measured on the teapot); WholeArmConfigurationsCompoundThePairRates links them.
   const Rates curved = random_cases(20120514, 8000, false, 0.05, 0.95);
   const Rates straight = random_cases(20120515, 4000, true, 0, 0);
   const Rates wide = random_cases(20120516, 2000, false, 1.0, 1.9);  // Theta > pi: #3, #12
   print("curved, |Theta| < 0.95 pi", curved);
   print("straight (Alg 2)", straight);
   print("curved, pi < |Theta| < 1.9 pi", wide);
-  for (const Rates* r : {&curved, &straight}) {
-    EXPECT_GE(r->tp + r->fn, 500);  // enough true collisions to measure a rate
-    EXPECT_GE(r->fp + r->tn, 500);
-    EXPECT_LE(r->skipped, (r->tp + r->fn + r->fp + r->tn) / 20);
-    EXPECT_GT(r->fn_rate(), 0.05);
-    EXPECT_LT(r->fn_rate(), 0.50);
-    EXPECT_LT(r->fp_rate(), 0.02);
+  // Measured: curved FN 27.2 %, FP 1.28 %; straight FN 10.1 %, FP 0; wide FN 32.2 %, FP 0.66 %.
+  using S = PaperStep;
+  expect_measured(curved,
+                  {3938, 1070, 4051, 52, 11,
+                   {{S::ncs_proc1_far, 878}, {S::ncs_proc3_far, 68}, {S::ncs_cap_outside, 124}},
+                   {{S::ncs_interior, 52}}},
+                  "curved");
+  // Straight sections never give a false alarm, and every miss is Alg 2's "q not on H" (#1).
+  expect_measured(straight, {2006, 203, 1993, 0, 1, {{S::ss_cap_outside, 203}}, {}}, "straight");
+  EXPECT_EQ(straight.fp, 0);
+  // Every false alarm is the Fig. 6(d) reading: a vertex within w of cir_i, off the arc.
+  EXPECT_EQ(curved.fp_near_circle, curved.fp);
+  EXPECT_EQ(wide.fp_near_circle, wide.fp);
+  expect_measured(wide,
+                  {934, 301, 1063, 7, 3,
+                   {{S::ncs_proc1_far, 237}, {S::ncs_proc2_far, 4}, {S::ncs_proc3_far, 46}, {S::ncs_cap_outside, 14}},
+                   {{S::ncs_interior, 7}}},
+                  "wide");
+}
+
+namespace {
+
+// random_configurations of cdecom_io (the same draws, spelled out there too) for the arm of
+// datasets/arms/octarm.json: kappa in [-c, c], s in [lo, hi], phi in [-pi, pi) per section.
+std::vector<Arm> octarm_random_configurations(std::size_t count, std::uint64_t seed) {
+  struct Range { double w, s_lo, s_hi, kappa_max; };
+  const Range ranges[] = {{0.045, 0.25, 0.40, 8}, {0.035, 0.20, 0.35, 10}, {0.025, 0.15, 0.30, 12}};
+  std::mt19937_64 rng(seed);
+  auto U = [&](double lo, double hi) { return lo + (hi - lo) * uniform(rng); };
+  std::vector<Arm> out(count);
+  for (Arm& arm : out)
+    for (const Range& r : ranges) {
+      Section sec;
+      sec.kappa = U(-r.kappa_max, r.kappa_max);
+      sec.s = U(r.s_lo, r.s_hi);
+      sec.phi = U(-kPi, kPi);
+      sec.w = r.w;
+      arm.sections.push_back(sec);
+    }
+  return out;
+}
+
+}  // namespace
+
+TEST(PaperRandom, WholeArmConfigurationsCompoundThePairRates) {
+  // The validation's sphere scene (datasets/scenes/sphere.json: 2,024 triangles, closed) with its
+  // random:400 set (seed 2012, flat caps): results/validation/validation-sphere-random400-flat-summary.md
+  // reports the port at 36 false positives of 215 free configurations (16.7 %) and 0 false
+  // negatives of 185. exact (cdecom::collide) agrees with the oracle on all 400: it is the truth here.
+  const TriangleMesh sphere = make_sphere_with_triangles(Vec3(0, 0, 0.41), 0.18, 2000);
+  const ExactObject object = prepare_object(sphere);
+  const std::vector<Arm> configs = octarm_random_configurations(400, 2012);
+  int free = 0, fp = 0, collisions = 0, fn = 0, false_pairs = 0, near_circle = 0;
+  std::map<int, int> per_fp;  // false pairs in one false-positive configuration -> configurations
+  for (const Arm& arm : configs) {
+    const bool truth = collide(arm, CapModel::flat, object), paper = paper_collide(arm, sphere);
+    if (truth) {
+      ++collisions;
+      fn += !paper;
+      continue;
+    }
+    ++free;
+    fp += paper;
+    // In a free configuration every (section, face) pair the port flags is a false alarm.
+    const ArmFrames fk = forward_kinematics(arm);
+    int flagged = 0;
+    for (const auto& tri : sphere.triangles) {
+      const Poly t{sphere.vertices[tri[0]], sphere.vertices[tri[1]], sphere.vertices[tri[2]]};
+      for (std::size_t i = 0; i < arm.sections.size(); ++i) {
+        if (!paper_section_face_collide(fk.start[i], arm.sections[i], t)) continue;
+        ++flagged;
+        near_circle += vertex_to_circle(fk.start[i], arm.sections[i], t) <= arm.sections[i].w;
+      }
+    }
+    EXPECT_EQ(flagged > 0, paper);
+    false_pairs += flagged;
+    if (paper) ++per_fp[flagged];
   }
-  // The dominant mechanisms are the note's: Procedure 1 for curved sections, the cap test for
-  // straight ones (every straight miss is Alg 2's "q not on H").
-  EXPECT_GT(curved.fn_by_step.count(PaperStep::ncs_proc1_far) ? curved.fn_by_step.at(PaperStep::ncs_proc1_far) : 0,
-            curved.fn / 2);
-  EXPECT_EQ(straight.fn_by_step.count(PaperStep::ss_cap_outside) ? straight.fn_by_step.at(PaperStep::ss_cap_outside) : 0,
-            straight.fn);
-  for (const auto& [step, count] : curved.fp_by_step) EXPECT_EQ(step, PaperStep::ncs_interior) << count;
-  EXPECT_GT(wide.fn_rate(), 0.05);
-  EXPECT_LT(wide.fn_rate(), 0.60);
+  std::printf("[ paper rates ] sphere, random400: %d of %d free configurations flagged (FP %.1f %%), %d of %d "
+              "collisions missed; %d false (section, face) pairs, %d with a vertex within w of cir_i; false "
+              "pairs per false-positive configuration:",
+              fp, free, 100.0 * fp / free, fn, collisions, false_pairs, near_circle);
+  for (const auto& [k, n] : per_fp) std::printf(" %d:%d", k, n);
+  std::printf("\n");
+  // The validation table's row, reproduced.
+  EXPECT_EQ(free + collisions, 400);
+  expect_about(free, 215, "free configurations");
+  expect_about(fp, 36, "false-positive configurations");
+  expect_about(fn, 0, "false-negative configurations");
+  // Same mechanism as per pair: every false pair is Fig. 6(d)'s vertex near cir_i. But false pairs
+  // cluster (~17 per false-positive configuration, measured 609 in 36): a section whose circle,
+  // continued beyond the arc, passes through the object flags many faces at once, so the
+  // per-configuration rate (16.7 %) is an order of magnitude above the per-pair one (~1 %).
+  expect_about(false_pairs, 609, "false pairs");
+  EXPECT_EQ(near_circle, false_pairs);
+  EXPECT_GE(per_fp.begin()->first, 2);  // no false-positive configuration rests on a single pair
 }
