@@ -12,9 +12,26 @@ namespace cdecom::harness {
 Profile profile_by_name(const std::string& name) {
   Profile p;
   p.name = name;
-  p.paper_methods = {"exact",          "exact-nobvh",    "paper",          "ode-opcode:2000",
-                     "ode-opcode:8000", "fcl-mesh:2000",  "fcl-mesh:8000",  "bullet-gimpact:2000",
-                     "bullet-gimpact:8000", "fcl-capsules:16", "cgal-points:2000", "cgal-points:8000"};
+  // Each tessellated family in the paper's protocol (rebuild) and in its fastest correct mode
+  // (refit for ODE and Bullet; FCL's AABB rebuild, measured fastest in the headline comparison).
+  p.paper_methods = {"exact",
+                     "exact-nobvh",
+                     "paper",
+                     "ode-opcode:2000",
+                     "ode-opcode:2000:refit",
+                     "ode-opcode:8000",
+                     "ode-opcode:8000:refit",
+                     "fcl-mesh:2000",
+                     "fcl-mesh:2000:aabb",
+                     "fcl-mesh:8000",
+                     "fcl-mesh:8000:aabb",
+                     "bullet-gimpact:2000",
+                     "bullet-gimpact:2000:refit",
+                     "bullet-gimpact:8000",
+                     "bullet-gimpact:8000:refit",
+                     "fcl-capsules:16",
+                     "cgal-points:2000",
+                     "cgal-points:8000"};
   if (name == "smoke") {
     p.paper_repetitions = 2;
     p.random100 = 6;
@@ -23,8 +40,10 @@ Profile profile_by_name(const std::string& name) {
     p.sweep_near = 4;
     p.triangles = {250, 500};
     p.capsules = {2, 4};
+    p.headline_triangles = {500};
     p.sweep_scenes = {"teapot"};
-    p.paper_methods = {"exact", "paper", "ode-opcode:2000", "fcl-mesh:2000", "fcl-mesh:8000", "fcl-capsules:4"};
+    p.paper_methods = {"exact", "paper", "ode-opcode:2000", "ode-opcode:2000:refit", "fcl-mesh:2000", "fcl-mesh:8000",
+                       "fcl-capsules:4"};
     p.sphere_triangles = {100, 1000};
     p.bunny69k = false;
     p.object_configs = 6;
@@ -36,6 +55,7 @@ Profile profile_by_name(const std::string& name) {
     p.sweep_near = 50;
     p.triangles = {250, 500, 1000, 2000, 4000, 8000};
     p.capsules = {2, 4, 8, 16, 32, 64};
+    p.headline_triangles = {2000, 8000};
     p.sweep_scenes = {"teapot"};
     p.sphere_triangles = {100, 316, 1000, 3162, 10000, 31623, 100000};
     p.decimations = {1000, 4000, 16000};
@@ -48,6 +68,7 @@ Profile profile_by_name(const std::string& name) {
     p.sweep_near = 200;
     p.triangles = {250, 500, 1000, 2000, 4000, 8000, 16000, 32000};
     p.capsules = {2, 4, 8, 16, 32, 64};
+    p.headline_triangles = {2000, 8000};
     p.sweep_scenes = {"teapot", "bunny"};
     p.sphere_triangles = {100, 316, 1000, 3162, 10000, 31623, 100000};
     p.decimations = {250, 1000, 2000, 4000, 8000, 16000, 32000};

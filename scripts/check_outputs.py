@@ -83,9 +83,23 @@ def main():
                 problems.append("accuracy_vs_resolution: no %s rows" % fam)
     if "headline_ratios" in data:
         labels = " ".join(r["ratio"] for r in data["headline_ratios"])
-        for want in ("query only", "with rebuild", "equal accuracy", "published CD-ECoM"):
+        for want in ("fastest correct variant", "rebuild per configuration", "equal accuracy", "published CD-ECoM"):
             if want not in labels:
                 problems.append("headline_ratios: no '%s' row" % want)
+    if "headline_comparison" in data:
+        rows = data["headline_comparison"]
+        # Refit and the other bounding volumes change the time, never the answer.
+        for r in rows:
+            if r["verdicts_differ"] not in ("0", ""):
+                problems.append("headline_comparison: %s differs from its rebuild on %s configurations"
+                                % (r["method"], r["verdicts_differ"]))
+        modes = {(r["family"], r["mode"]) for r in rows}
+        for fam in ("fcl-mesh", "bullet-gimpact", "ode-opcode"):
+            for mode in ("rebuild", "refit"):
+                if (fam, mode) not in modes:
+                    problems.append("headline_comparison: no %s %s row" % (fam, mode))
+        if not any(r["best"] == "yes" for r in rows):
+            problems.append("headline_comparison: no family's best variant named")
     if args.build:
         listing = subprocess.run([bench.bench_binary(args.build, "bench_methods"), "--profile", args.profile, "--list"],
                                  capture_output=True, text=True, check=True).stdout.split()

@@ -39,6 +39,29 @@ def resolution_of(spec):
     return int(spec.split(":")[1]) if ":" in spec else 0
 
 
+def options_of(spec):
+    """The options after N: (bounding volume or "", "refit" or "rebuild")."""
+    opts = spec.split(":")[2:]
+    mode = "refit" if "refit" in opts else "rebuild"
+    bv = next((o for o in opts if o in ("aabb", "rss", "kios", "obbrss")), "obbrss" if family_of(spec) == "fcl-mesh" else "")
+    return bv, mode
+
+
+TESSELLATED = ("fcl-mesh", "bullet-gimpact", "ode-opcode")
+
+
+def shard_provenance(contexts):
+    """Per-shard context (each shard's own machine, sources and load) and the revision they share."""
+    shards = [{k: c.get(k) for k in ("shard", "host_name", "cpu_model", "git_revision", "git_dirty", "date",
+                                     "load_average_start", "load_average_end", "wall_seconds", "num_cpus")}
+              for c in contexts]
+    revs = sorted({str(c.get("git_revision")) for c in contexts})
+    cpus = sorted({str(c.get("cpu_model")) for c in contexts})
+    dirty = any(str(c.get("git_dirty")) == "true" for c in contexts) or any("dirty" in r for r in revs)
+    return shards, (revs[0] if len(revs) == 1 else "mixed: " + ", ".join(revs)), \
+        (cpus[0] if len(cpus) == 1 else "mixed: " + ", ".join(cpus)), dirty
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(results.ROOT, "build"))
@@ -56,12 +79,19 @@ def main():
     dataset_files += [os.path.join(configs, f) for f in
                       ("paper_table2_teapot.csv", "paper_table3_bunny.csv", "table4_random100_teapot.csv")]
     dataset_files = [p for p in dataset_files if os.path.exists(p)]
+    shards, shard_rev, shard_cpu, shard_dirty = shard_provenance(contexts)
     base_meta = results.provenance(args.build, datasets=dataset_files, extra={
+        "merge_revision": results.source_state()[0],
+        "shard_context": shards,
         "profile": args.profile, "shards": nshards, "benchmark_library": ctx.get("library_version", ""),
         "benchmark_host": ctx.get("host_name", ""), "benchmark_date": [c.get("date") for c in contexts],
         "configuration_seed": 2012,
         "bench_fingerprints": sorted({c.get("fingerprint", "") for c in contexts}),
         "source": "bench_methods (Google Benchmark JSON) under results/raw/%s" % args.profile})
+    # The numbers were measured where and from what the shards ran, not where they were merged.
+    base_meta["git_revision"] = shard_rev
+    base_meta["git_dirty"] = shard_dirty or base_meta["git_dirty"]
+    base_meta["cpu_model"] = shard_cpu
     tables = os.path.join(args.results, "tables")
     counters = {name: b for name, b in points.items()}
     methods = []
@@ -79,14 +109,16 @@ def main():
     for m in methods:
         c = counters["Random100/teapot/" + m]
         fam = family_of(m)
-        d = desc.get(m, {"fcl-mesh": "FCL OBBRSS mesh, %s triangles/section",
-                         "bullet-gimpact": "Bullet GImpact mesh, %s triangles/section",
-                         "ode-opcode": "ODE OPCODE trimesh, %s triangles/section",
+        bv, mode = options_of(m)
+        d = desc.get(m, {"fcl-mesh": "FCL %s mesh, %%s triangles/section, %s" % (bv.upper(), mode),
+                         "bullet-gimpact": "Bullet GImpact mesh, %%s triangles/section, %s" % mode,
+                         "ode-opcode": "ODE OPCODE trimesh, %%s triangles/section, %s" % mode,
                          "cgal-points": "CGAL Kd-tree of %s points/section",
-                         "fcl-capsules": "FCL capsule chain, %s capsules/section"}.get(fam, "%s") % m.partition(":")[2])
+                         "fcl-capsules": "FCL capsule chain, %s capsules/section"}.get(fam, "%s") % resolution_of(m))
         pm = bench.PAPER_MODEL_FOR.get(m)
         paper_space, paper_build = bench.PAPER_TABLE1[pm] if pm else (None, None)
-        rebuild = "no (kinematics only)" if fam in ("exact", "exact-nobvh", "paper") else "yes"
+        rebuild = ("no (kinematics only)" if fam in ("exact", "exact-nobvh", "paper") else
+                   "refit (same topology, vertices moved)" if mode == "refit" and fam in TESSELLATED else "yes")
         rows.append([m, d, int(c["model_bytes"]), fmt(ms(c, "build_us_median")), fmt(ms(c, "build_us_p25")),
                      fmt(ms(c, "build_us_p75")), rebuild, "" if paper_space is None else paper_space,
                      "none" if pm == "exact" else fmt(paper_build)])
@@ -112,8 +144,9 @@ def main():
         reps = int(counters["Paper/%s/%s/exact/config%d" % (table, scene, first)].get("iterations", 0)) or ""
         results.write_table(os.path.join(tables, stem), bench.TABLES[stem], rows, meta(),
                             "Table %s: collision detection time (ms) per configuration against the %s, this machine: "
-                            "single-shot = set_configuration + first collide, median [p25, p75] of %s repetitions; "
-                            "query_only = the first collide alone; warm = the same query repeated. Configs %d-%d: free, "
+                            "cold single-shot = set_configuration + first collide after the method was moved to another "
+                            "configuration and the CPU caches were flushed, median [p25, p75] of %s repetitions; "
+                            "query_only = that first collide alone; warm = the same query repeated afterwards, apart. Configs %d-%d: free, "
                             "colliding with section 3, colliding with section 2 (datasets/configs). paper_ms: the paper's "
                             "published figure for paper_algorithm, THEIRS on a 2.4 GHz machine (not comparable in "
                             "absolute terms)." % ("II" if table == "table2" else "III", scene, reps, first, first + 2))
@@ -137,13 +170,12 @@ def main():
     rows = []
     sweep = [n for n in listing if n.startswith("Sweep/")]
     sweep_round = [n for n in listing if n.startswith("SweepRound/")]
-    unresolved, disagree = {}, {}
+    unresolved = {}
     for name in sweep + sweep_round:
         kind, scene, m = name.split("/", 2)
         caps = "round" if kind == "SweepRound" else "flat"
         c = counters[name]
         unresolved[scene + "/" + caps] = int(c["ref_unresolved"])
-        disagree[scene + "/" + caps] = int(c["ref_exact_disagree"])
 
         def mm(key):
             v = c.get(key)
@@ -155,18 +187,20 @@ def main():
                      fmt(ms(c, "single_us_p75")), fmt(ms(c, "build_us_median")), fmt(ms(c, "query_us_median")),
                      fmt(ms(c, "warm_us_median")), fmt(ms(c, "dist_single_us_median")), int(c["model_bytes"])])
     results.write_table(os.path.join(tables, "accuracy_vs_resolution"), bench.TABLES["accuracy_vs_resolution"], rows,
-                        meta({"reference": "certified CGAL oracle (groundtruth/, decision mode); exact where unresolved",
-                              "oracle_unresolved": unresolved, "exact_disagrees_with_oracle": disagree}),
+                        meta({"reference": "certified CGAL oracle (groundtruth/): verdicts and separation brackets; "
+                                           "unresolved configurations excluded",
+                              "oracle_unresolved": unresolved}),
                         "Accuracy and time vs resolution (N triangles or points per section, K capsules per section) on "
                         "the same configurations for every method (caps: the exact solid's end caps the reference uses; "
                         "flat is the paper's solid, round = swept sphere, which capsule chains model): random ones plus near-contact ones (certified "
-                        "clearance within 5%% of the smallest tube radius of contact). Reference verdicts: the "
-                        "certified CGAL ground-truth oracle (groundtruth/), exact's verdict where the oracle is "
-                        "unresolved (unresolved: %s; exact disagreeing with the oracle: %s). fp_rate over "
-                        "reference-free, fn_rate over reference-colliding configurations. Distance errors |d - d_exact| "
-                        "(mm) over reference-free configurations, against the exact method's distance. Times (ms, this "
+                        "clearance within 5%% of the smallest tube radius of contact). Reference: the certified CGAL "
+                        "ground-truth oracle (groundtruth/); configurations it leaves unresolved are excluded from "
+                        "every count (unresolved: %s). fp_rate over reference-free, fn_rate over reference-colliding "
+                        "configurations. Distance errors (mm) over reference-free configurations: how far the "
+                        "method's distance lies outside the oracle's certified separation bracket (0 inside it). "
+                        ":refit = the same tessellation moved in place and the hierarchy refit. Times (ms, this "
                         "machine): single-shot collide (build + first query) median [p25, p75]; distance_single_shot = "
-                        "a fresh build + distance." % (unresolved, disagree))
+                        "a fresh build + distance." % unresolved)
 
     # ---- Object-resolution sweep (exact) ---------------------------------------------------------
     rows = []
@@ -195,14 +229,77 @@ def main():
         if num is None or den is None or den == 0:
             return
         rows.append([label, num_name, den_name, fmt(num / den, 3), fmt(num), fmt(den), basis])
-    mesh8 = "fcl-mesh:8000"
-    if t4(mesh8):
-        ratio("fcl-mesh:8000 / exact, query only", mesh8, ms(t4(mesh8), "query_us_median"), "exact",
-              ms(ex, "query_us_median"), "Table IV set, median first query after set_configuration")
-        ratio("fcl-mesh:8000 / exact, with rebuild (single-shot)", mesh8, ms(t4(mesh8), "single_us_median"), "exact",
-              ms(ex, "single_us_median"), "Table IV set, median set_configuration + first query")
-        ratio("fcl-mesh:8000 / exact, warm query", mesh8, ms(t4(mesh8), "warm_us_median"), "exact",
-              ms(ex, "warm_us_median"), "Table IV set, median repeated query on an unchanged model")
+    # Every method and variant interleaved in one process (Headline/teapot): each tessellated family's
+    # fastest correct variant beside its rebuild (the paper's protocol), both against exact.
+    head = counters.get("Headline/teapot")
+    hrows = []
+    if head:
+        per = {}
+        for k, v in head.items():
+            if k.startswith("m=") and "|" in k:
+                name, field = k[2:].split("|", 1)
+                per.setdefault(name, {})[field] = v
+        ex_h = per["exact"]["single_us_median"]
+        sweep_of = {n.split("/", 2)[2]: counters[n] for n in sweep if n.startswith("Sweep/teapot/")}
+        best = {}
+        for name, f in per.items():
+            fam = family_of(name)
+            if fam in TESSELLATED or fam == "cgal-points":
+                key = (fam, resolution_of(name))
+                # A variant counts as correct only with the same verdicts as its rebuild on every configuration.
+                if f["verdicts_differ_from_rebuild"] == 0 and (key not in best or
+                                                                f["single_us_median"] < per[best[key]]["single_us_median"]):
+                    best[key] = name
+        order = sorted(per, key=lambda n: (family_of(n) != "exact", family_of(n), resolution_of(n), n))
+        for name in order:
+            f = per[name]
+            bv, mode = options_of(name)
+            fam = family_of(name)
+            sw = sweep_of.get(name)
+            wrong = "" if sw is None else int(sw["false_positives"] + sw["false_negatives"])
+            hrows.append([name, fam, resolution_of(name) or "", bv, mode if fam in TESSELLATED else "",
+                          fmt(ms(f, "single_us_median")), fmt(ms(f, "single_us_p25")), fmt(ms(f, "single_us_p75")),
+                          fmt(ms(f, "build_us_median")), fmt(ms(f, "query_us_median")),
+                          fmt(f["single_us_median"] / ex_h, 3), int(f["collisions"]),
+                          int(f["verdicts_differ_from_rebuild"]), wrong,
+                          "yes" if best.get((fam, resolution_of(name))) == name else ""])
+        for (fam, n), name in sorted(best.items()):
+            f = per[name]
+            base = "%s:%d" % (fam, n)
+            label = "%s, fastest correct variant (%s) / exact, single-shot" % (base, name)
+            ratio(label, name, ms(f, "single_us_median"), "exact", ms(per["exact"], "single_us_median"),
+                  "Headline: Table IV set, all methods interleaved in one process (order shuffled per configuration, "
+                  "seed %d); same verdicts as the rebuild on all %d configurations" %
+                  (int(head["order_seed"]), int(head["configs"])))
+            if name != base and base in per:
+                ratio("%s, rebuild per configuration (the paper's protocol) / exact, single-shot" % base, base,
+                      ms(per[base], "single_us_median"), "exact", ms(per["exact"], "single_us_median"),
+                      "Headline: the same run; a new tessellation and hierarchy per configuration")
+        results.write_table(
+            os.path.join(tables, "headline_comparison"), bench.TABLES["headline_comparison"], hrows,
+            meta({"order_seed": int(head["order_seed"]), "configs": int(head["configs"])}),
+            "Every method and variant on the %d Table IV configurations (teapot, flat caps) in ONE process, "
+            "interleaved: for each configuration the methods run in an order shuffled with seed %d. single-shot = "
+            "set_configuration (kinematics; or tessellation moved/new + hierarchy refit/rebuild) + first collide, "
+            "ms, median [p25, p75]. verdicts_differ: configurations where the variant's verdict differs from its "
+            "family's rebuild variant at the same N (must be 0). sweep_misclassified: false positives + negatives "
+            "against the certified oracle on the teapot sweep set (accuracy_vs_resolution), where the variant was "
+            "swept. best: the family's fastest variant with identical verdicts at that N."
+            % (int(head["configs"]), int(head["order_seed"])))
+
+    # The tessellation's own cost (a new mesh vs the same mesh moved in place).
+    trows = []
+    for name in sorted([n for n in listing if n.startswith("Tessellate/")], key=lambda n: int(n.split("/")[1])):
+        c = counters[name]
+        trows.append([int(c["resolution"]), int(c["arm_triangles"]), int(c["arm_vertices"]),
+                      fmt(ms(c, "new_us_median")), fmt(ms(c, "new_us_p25")), fmt(ms(c, "new_us_p75")),
+                      fmt(ms(c, "move_us_median")), fmt(ms(c, "move_us_p25")), fmt(ms(c, "move_us_p75"))])
+    if trows:
+        results.write_table(os.path.join(tables, "tessellation_cost"), bench.TABLES["tessellation_cost"], trows, meta(),
+                            "The arm's tessellation alone (ms, median [p25, p75] over the Table IV configurations): "
+                            "a new mesh (vertices and triangles allocated and written, the rebuild protocol) against "
+                            "the same mesh's vertices moved in place (the refit variants). N triangles per section; "
+                            "the layout is fixed per arm from the sections' length ranges.")
     # Capsules at equal accuracy: the smallest K whose misclassifications on the sweep set are no more
     # than exact's; else the best K, stated.
     for kind, scene in sorted({tuple(n.split("/")[:2]) for n in sweep + sweep_round}):
@@ -247,8 +344,9 @@ def main():
         ratio("published OPCODE mesh2 / published CD-ECoM", "OPCODE mesh2 (published)", bench.PAPER_TABLE4["OPCODE mesh2"],
               "CD-ECoM (published)", bench.PAPER_TABLE4["CD-ECoM"], "the paper's Table IV, for comparison with the row above")
     results.write_table(os.path.join(tables, "headline_ratios"), bench.TABLES["headline_ratios"], rows, meta(),
-                        "Headline ratios (value = numerator / denominator; times in ms), all measured in one run on "
-                        "this machine except the rows marked published.")
+                        "Headline ratios (value = numerator / denominator; times in ms), this machine except the rows "
+                        "marked published. Rows marked Headline come from one process with every method interleaved "
+                        "(headline_comparison); the others from the sequential benchmark shards (Table IV set, sweeps).")
     print("make_tables: wrote %d tables under %s (profile %s, %d shards)" %
           (len(bench.TABLES), os.path.relpath(tables, results.ROOT), args.profile, nshards), file=sys.stderr)
 

@@ -9,6 +9,7 @@ Progress goes to stderr.
 """
 import argparse
 import glob
+import json
 import os
 import subprocess
 import sys
@@ -25,14 +26,29 @@ def run_shard(binary, profile, i, n, out_path, fp):
     fd, tmp = tempfile.mkstemp(dir=os.path.dirname(out_path), prefix=".tmp-shard-", suffix=".json")
     os.close(fd)
     try:
+        # The shard's own context: where it ran, from which sources, and how loaded the machine was
+        # (the shards run one after another, never beside validation or each other).
+        rev, dirty = results.source_state()
+        load_start = results.load_average()
         cmd = [binary, "--profile", profile, "--shard", "%d/%d" % (i, n), "--benchmark_out=" + tmp,
-               "--benchmark_out_format=json", "--benchmark_context=fingerprint=" + fp]
+               "--benchmark_out_format=json", "--benchmark_context=fingerprint=" + fp,
+               "--benchmark_context=cpu_model=" + results.cpu_model(),
+               "--benchmark_context=git_revision=" + rev + ("-dirty" if dirty else ""),
+               "--benchmark_context=git_dirty=" + ("true" if dirty else "false")]
+        t0 = time.time()
         # The console table goes to stderr (progress); the JSON to the temporary file.
         proc = subprocess.run(cmd, stdout=sys.stderr, stderr=sys.stderr)
         if proc.returncode != 0:
             raise SystemExit("run_benchmarks: shard %d/%d failed (exit %d)" % (i, n, proc.returncode))
         if not bench.valid_shard(tmp, profile, fp):
             raise SystemExit("run_benchmarks: shard %d/%d wrote no valid JSON" % (i, n))
+        with open(tmp) as f:
+            data = json.load(f)
+        data["context"]["load_average_start"] = load_start
+        data["context"]["load_average_end"] = results.load_average()
+        data["context"]["wall_seconds"] = round(time.time() - t0, 1)
+        with open(tmp, "w") as f:
+            json.dump(data, f, indent=1)
         os.replace(tmp, out_path)
     finally:
         if os.path.exists(tmp):

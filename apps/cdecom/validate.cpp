@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <mutex>
@@ -78,6 +79,14 @@ std::string cpu_model() {
   return "unknown";
 }
 
+// The 1-minute load average (how busy the machine was when the timings began), or -1.
+double load_average() {
+  std::ifstream in("/proc/loadavg");
+  double one = -1;
+  in >> one;
+  return in ? one : -1.0;
+}
+
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char b[32];
@@ -131,6 +140,7 @@ int validate(int argc, char** argv) {
       std::fputs(kUsage, stdout);
       return 0;
     }
+  const double load_at_start = load_average();
   const Options opts = parse_options(argc, argv, 2,
                                      {"--scene", "--set", "--methods", "--caps", "--seed", "--threads", "--tolerance", "--out-dir"});
   if (!opts.positional.empty())
@@ -192,6 +202,7 @@ int validate(int argc, char** argv) {
   for (auto& method : methods) {
     MethodRun run;
     run.name = method->name();
+    method->prepare_arm(scene.arm);
     method->prepare(scene.object);
     Progress progress(run.name, configs.size());
     t0 = Clock::now();
@@ -261,11 +272,14 @@ int validate(int argc, char** argv) {
 
   const std::string git = run_capture("git -C '" + std::string(CDECOM_SOURCE_DIR) + "' rev-parse HEAD");
   const std::string dirty =
-      git.empty() ? "" : run_capture("git -C '" + std::string(CDECOM_SOURCE_DIR) + "' status --porcelain --untracked-files=no");
+      git.empty() ? "" : run_capture("git -C '" + std::string(CDECOM_SOURCE_DIR) +
+                                 "' status --porcelain -- . ':(exclude)results' ':(exclude)paper/cdecom.pdf'");
   nlohmann::json meta = {
       {"table", "validation"},
       {"git_revision", git.empty() ? "unknown" : git},
       {"git_dirty", !dirty.empty()},
+      {"allow_dirty", std::getenv("CDECOM_ALLOW_DIRTY") && std::string(std::getenv("CDECOM_ALLOW_DIRTY")) == "1"},
+      {"load_average_at_start", load_at_start},
       {"date", utc_now()},
       {"cpu", cpu_model()},
       {"cores", hw},

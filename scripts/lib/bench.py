@@ -45,6 +45,11 @@ TABLES = {
                        "collide_single_shot_us_p25", "collide_single_shot_us_p75", "collide_query_only_us",
                        "collide_warm_us", "distance_single_shot_us", "collisions", "configs"],
     "headline_ratios": ["ratio", "numerator", "denominator", "value", "numerator_ms", "denominator_ms", "basis"],
+    "headline_comparison": ["method", "family", "resolution", "bv", "mode", "single_shot_ms", "single_shot_ms_p25",
+                            "single_shot_ms_p75", "build_ms", "query_only_ms", "ratio_to_exact", "collisions",
+                            "verdicts_differ", "sweep_misclassified", "best"],
+    "tessellation_cost": ["resolution", "arm_triangles", "arm_vertices", "new_ms", "new_ms_p25", "new_ms_p75",
+                          "move_ms", "move_ms_p25", "move_ms_p75"],
 }
 PLOTS = ["time_vs_resolution", "error_vs_resolution", "accuracy_time_tradeoff", "table2_bars", "table3_bars",
          "object_scaling"] + ["render_config%d" % k for k in range(1, 7)]

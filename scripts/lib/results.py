@@ -26,7 +26,7 @@ def write_atomically(path, text):
         raise
 
 
-def _cpu_model():
+def cpu_model():
     try:
         with open("/proc/cpuinfo") as f:
             for line in f:
@@ -37,18 +37,43 @@ def _cpu_model():
     return platform.processor() or "unknown"
 
 
+# What a run generates (never counted as a change to the sources it ran from).
+GENERATED_PATHS = ["results", "paper/cdecom.pdf"]
+
+
+def source_state():
+    """(revision, dirty): the checked-out commit and whether anything outside the generated outputs
+    differs from it (tracked changes or untracked, unignored files)."""
+    try:
+        rev = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short=12", "HEAD"], capture_output=True,
+                             text=True, check=True).stdout.strip()
+        status = subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--", "."] +
+                                [":(exclude)%s" % p for p in GENERATED_PATHS],
+                                capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown", True
+    return rev, bool(status)
+
+
+def load_average():
+    try:
+        with open("/proc/loadavg") as f:
+            return [float(x) for x in f.read().split()[:3]]
+    except (OSError, ValueError):
+        return None
+
+
 def provenance(build_dir, datasets=None, extra=None):
     """The sidecar of a table: git revision, date, machine, compiler, libraries, dataset checksums."""
-    try:
-        rev = subprocess.run(["git", "-C", ROOT, "describe", "--always", "--dirty"], capture_output=True,
-                             text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        rev = "unknown"
+    rev, dirty = source_state()
     meta = {
-        "git_revision": rev,
+        "git_revision": rev + ("-dirty" if dirty else ""),
+        "git_dirty": dirty,
+        "allow_dirty": os.environ.get("CDECOM_ALLOW_DIRTY") == "1",
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "cpu_model": _cpu_model(),
+        "cpu_model": cpu_model(),
         "cores": os.cpu_count(),
+        "load_average_at_write": load_average(),
     }
     try:
         with open(os.path.join(build_dir, "provenance.json")) as f:
