@@ -257,11 +257,15 @@ def main():
             fam = family_of(name)
             sw = sweep_of.get(name)
             wrong = "" if sw is None else int(sw["false_positives"] + sw["false_negatives"])
+            alone = counters.get("Random100/teapot/" + name)
+            ex_alone = counters.get("Random100/teapot/exact")
             hrows.append([name, fam, resolution_of(name) or "", bv, mode if fam in TESSELLATED else "",
                           fmt(ms(f, "single_us_median")), fmt(ms(f, "single_us_p25")), fmt(ms(f, "single_us_p75")),
                           fmt(ms(f, "build_us_median")), fmt(ms(f, "query_us_median")),
-                          fmt(f["single_us_median"] / ex_h, 3), int(f["collisions"]),
-                          int(f["verdicts_differ_from_rebuild"]), wrong,
+                          fmt(f["single_us_median"] / ex_h, 3),
+                          fmt(ms(alone, "single_us_median")) if alone else "",
+                          fmt(alone["single_us_median"] / ex_alone["single_us_median"], 3) if alone and ex_alone else "",
+                          int(f["collisions"]), int(f["verdicts_differ_from_rebuild"]), wrong,
                           "yes" if best.get((fam, resolution_of(name))) == name else ""])
         for (fam, n), name in sorted(best.items()):
             f = per[name]
@@ -275,13 +279,21 @@ def main():
                 ratio("%s, rebuild per configuration (the paper's protocol) / exact, single-shot" % base, base,
                       ms(per[base], "single_us_median"), "exact", ms(per["exact"], "single_us_median"),
                       "Headline: the same run; a new tessellation and hierarchy per configuration")
+            alone, ex_alone = t4(name), t4("exact")
+            if alone and ex_alone:
+                # Interleaving leaves every method's data out of cache when its turn comes, which costs the
+                # exact method (small, memory-bound queries) most: the same ratio with each method run alone.
+                ratio("%s, fastest correct variant (%s) / exact, each measured alone" % (base, name), name,
+                      ms(alone, "single_us_median"), "exact", ms(ex_alone, "single_us_median"),
+                      "Table IV points: the same 100 configurations, each method in its own benchmark (sequential "
+                      "shards), its data warm in cache from its own previous configuration")
         results.write_table(
             os.path.join(tables, "headline_comparison"), bench.TABLES["headline_comparison"], hrows,
             meta({"order_seed": int(head["order_seed"]), "configs": int(head["configs"])}),
             "Every method and variant on the %d Table IV configurations (teapot, flat caps) in ONE process, "
             "interleaved: for each configuration the methods run in an order shuffled with seed %d. single-shot = "
             "set_configuration (kinematics; or tessellation moved/new + hierarchy refit/rebuild) + first collide, "
-            "ms, median [p25, p75]. verdicts_differ: configurations where the variant's verdict differs from its "
+            "ms, median [p25, p75], and ratio to exact in the same run; alone_*: the same method on the same set measured in its own benchmark (Table IV), where it was, whose caches hold its own data (interleaving costs the exact method's small memory-bound queries most). verdicts_differ: configurations where the variant's verdict differs from its "
             "family's rebuild variant at the same N (must be 0). sweep_misclassified: false positives + negatives "
             "against the certified oracle on the teapot sweep set (accuracy_vs_resolution), where the variant was "
             "swept. best: the family's fastest variant with identical verdicts at that N."

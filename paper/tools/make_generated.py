@@ -205,7 +205,7 @@ VIEWS = {
         ("single_shot_ms", "single-shot\\\\median [ms]", "r"),
         ("single_shot_ms_p25|single_shot_ms_p75", "quartiles\\\\{}[ms]", "r"),
         ("build_ms", "build\\\\{}[ms]", "r"), ("query_only_ms", "first query\\\\{}[ms]", "r"),
-        ("ratio_to_exact", "ratio to\\\\exact", "r"), ("collisions", "colli-\\\\sions", "r"),
+        ("ratio_to_exact", "ratio to\\\\exact", "r"), ("alone_ratio_to_exact", "ratio,\\\\alone", "r"),
         ("verdicts_differ", "verdicts\\\\differ", "r"), ("sweep_misclassified", "misclass.\\\\(sweep)", "r"),
         ("best", "best", "l"),
     ]),
