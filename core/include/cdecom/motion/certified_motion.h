@@ -1,0 +1,41 @@
+#pragma once
+// The certified motion test of motion-and-planning.md §3 (Schwarzer, Saha & Latombe, T-RO 2005):
+// is the straight motion q(τ) = q0 + τ·(q1 − q0), τ ∈ [0, 1], free of the object? Exact clearances
+// at the ends of [a, b] and the motion bound M_ab of §2 decide: d(a) + d(b) > M_ab ⇒ free on [a, b];
+// else the midpoint is tested and [a, b] is bisected. It never misses a collision.
+#include <cstddef>
+
+#include "cdecom/arm.h"
+#include "cdecom/query/arm_mesh.h"
+
+namespace cdecom {
+
+struct MotionCheckOptions {
+  QueryOptions query;                // passed to every distance query (traversal, containment)
+  std::size_t max_queries = 200000;  // budget of distance queries; see MotionCheckResult::exhausted
+};
+
+struct MotionCheckResult {
+  bool collision = false;
+  // Collision: a τ whose exact clearance is ≤ the contact tolerance ε (exact-algorithm.md §4.3,
+  // contact_tolerance()), so the arm touches the object there. Free: −1.
+  double witness_tau = -1;
+  // Free: a certified lower bound on the clearance along the whole motion, the least
+  // (d(a) + d(b) − M_ab)/2 over the accepted intervals (> 0). Collision: 0.
+  double clearance_bound = 0;
+  // The budget ran out with intervals still undecided (a motion grazing the object with clearance
+  // just above ε). Reported as a collision, the conservative answer; witness_tau is then the sampled
+  // τ of least clearance, whose clearance may exceed ε.
+  bool exhausted = false;
+  std::size_t queries = 0;  // exact distance queries (one per tested τ)
+  double seconds = 0;       // wall time of the whole check
+  double bound = 0;         // M(q0, q1) of the whole motion
+};
+
+// Validates the motion (validate_motion: InputError for bad values, mismatched ends, or |κ|·w ≥ 1
+// with flat caps), then decides it. Intervals are processed from τ = 0 forward (depth first), so
+// the witness is near the first contact found, not necessarily the first contact.
+MotionCheckResult check_motion(const Arm& q0, const Arm& q1, CapModel caps, const ExactObject& object,
+                               const MotionCheckOptions& options = {});
+
+}  // namespace cdecom
