@@ -13,3 +13,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fcl.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/bullet.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ode.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cgal_points.cmake OPTIONAL)
+
+# Motion methods (motion_method.h): certified (core) and discrete:R[:METHOD] over any method above.
+target_sources(cdecom_methods PRIVATE src/motion_methods.cpp)

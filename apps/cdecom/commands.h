@@ -5,6 +5,7 @@ namespace cdecom::cli {
 
 int mesh_info(int argc, char** argv);
 int check(int argc, char** argv);
+int check_motion(int argc, char** argv);
 int validate(int argc, char** argv);
 
 }  // namespace cdecom::cli

@@ -20,6 +20,13 @@ Usage:
       Check every configuration of CONFIGS.csv (header kappa1,s1,phi1,kappa2,...) against the mesh.
       Writes config,collision,distance,seconds (to OUT.csv, or stdout). Methods: exact (default),
       exact-nobvh, paper, fcl-mesh:N, fcl-capsules:K, bullet-gimpact:N, ode-opcode:N, cgal-points:N.
+  cdecom check-motion --arm ARM.json --mesh MESHFILE [--scale S] [--translate X,Y,Z] [--rotate-rpy R,P,Y]
+                      --from FROM.csv --to TO.csv [--method certified|discrete:R[:METHOD]]
+                      [--caps flat|round] [--out OUT.csv]
+      Check the straight motion (kappa, s, phi per section, phi not wrapped) from row k of FROM.csv
+      to row k of TO.csv. Writes motion,collision,witness_tau,clearance_bound,queries,seconds.
+      certified (default) never misses a collision; discrete:R checks states R of the motion's
+      length apart with METHOD (default exact), endpoints included.
   cdecom validate --scene NAME|SCENE.json --set random:N|near:N:BAND --methods M1,M2,...
                   [--caps flat|round] [--seed S] [--threads T] [--out-dir DIR]
       Compare methods with the certified CGAL ground-truth oracle on a configuration set; writes
@@ -45,6 +52,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "mesh-info") return cdecom::cli::mesh_info(argc, argv);
     if (cmd == "check") return cdecom::cli::check(argc, argv);
+    if (cmd == "check-motion") return cdecom::cli::check_motion(argc, argv);
     if (cmd == "validate") return cdecom::cli::validate(argc, argv);
     throw cdecom::InputError("'" + cmd + "': unknown command (see cdecom --help)");
   } catch (const cdecom::InputError& e) {
