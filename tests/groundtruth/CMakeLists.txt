@@ -9,3 +9,5 @@ cdecom_add_test(test_validate_cli SOURCES test_validate_cli.cpp LIBS cdecom::io)
 target_compile_definitions(test_validate_cli PRIVATE ${_gt_defs})
 target_include_directories(test_validate_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
 add_dependencies(test_validate_cli cdecom)
+# Motions: the motion ground truth, and certified exact checked against it.
+cdecom_add_test(test_motion_oracle SOURCES test_motion_oracle.cpp LIBS cdecom::groundtruth)

@@ -1,0 +1,35 @@
+#pragma once
+// Seeded motion sets for the motion benchmark (issue 10 item 5), regenerated from (arm, seed):
+//   random   q0 random in the arm's ranges, q1 = q0 + a step of up to `fraction` of each range per
+//            parameter (κ, s clamped to their ranges; φ unwrapped). fraction 0.2: short; 1: long.
+//   thin     random short motions kept when both ends are free and the motion collides (found by the
+//            certified test of §3), i.e. the collision lies strictly between the end states.
+//   grazing  pairs near the free/colliding boundary: from a thin motion q0 → q1 and the free motion
+//            q0 → q0' (q0' = q0 + a small step that is free), the end q1(λ) = q0' + λ·(q1 − q0') is
+//            bisected in λ until the two ends of the bracket are less than `band` (1e-4 m) apart in
+//            the motion bound of §2; then the free motion's clearance and the colliding one's
+//            penetration are both below band. Both are kept (free first).
+// The labels these constructions suggest are not the ground truth: that is motion_oracle.h.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "cdecom/arm.h"
+#include "cdecom/io/arm_description.h"
+#include "cdecom/query/arm_mesh.h"
+
+namespace cdecom {
+
+using Motion = std::pair<Arm, Arm>;
+
+std::vector<Motion> random_motions(const ArmDescription& arm, std::size_t count, std::uint64_t seed, double fraction);
+
+// Up to `count` thin-object motions from at most `candidates` candidates (fewer if rare).
+std::vector<Motion> thin_motions(const ArmDescription& arm, const ExactObject& object, CapModel caps,
+                                 std::size_t count, std::uint64_t seed, std::size_t candidates);
+
+// Up to `count` grazing motions (an even number: free, colliding, free, colliding, ...).
+std::vector<Motion> grazing_motions(const ArmDescription& arm, const ExactObject& object, CapModel caps,
+                                    std::size_t count, std::uint64_t seed, double band = 1e-4);
+
+}  // namespace cdecom
