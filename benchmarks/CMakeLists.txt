@@ -21,3 +21,8 @@ cdecom_warnings(bench_methods)
 add_executable(bench_tool bench_tool.cpp)
 target_link_libraries(bench_tool PRIVATE cdecom_harness cdecom::methods)
 cdecom_warnings(bench_tool)
+
+# Motion checks (certified and discrete) against the motion ground truth: bench_motion.cpp.
+add_executable(bench_motion bench_motion.cpp)
+target_link_libraries(bench_motion PRIVATE cdecom_harness cdecom::methods cdecom::groundtruth)
+cdecom_warnings(bench_motion)
