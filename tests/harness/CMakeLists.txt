@@ -2,3 +2,7 @@
 add_test(NAME Harness.SmokePipeline
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_pipeline.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Harness.SmokePipeline PROPERTIES TIMEOUT 300)
+# The motion benchmark at smoke size through its table script.
+add_test(NAME Harness.SmokeMotion
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_motion.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Harness.SmokeMotion PROPERTIES TIMEOUT 300)

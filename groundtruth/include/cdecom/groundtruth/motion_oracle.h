@@ -17,7 +17,14 @@ struct MotionOracleOptions {
   double h = 1.0 / 64;          // first sampling step in τ
   double h_min = 1.0 / 65536;   // smallest step; below it an undecided interval stays unresolved
   std::size_t max_samples = 4096;  // oracle evaluations per motion
-  OracleOptions config;         // per sample (a tight bracket keeps the number of samples down)
+  // Per sample: the bound test needs lo within a small factor of the separation, not to 1e-6, so the
+  // brackets are refined to 1 % (plus the oracle's absolute 1e-9·L) and each sample is capped.
+  OracleOptions config = [] {
+    OracleOptions o;
+    o.tolerance_rel = 1e-2;
+    o.max_samples = 20000;
+    return o;
+  }();
 };
 
 struct MotionOracleResult {
