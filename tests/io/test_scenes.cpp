@@ -80,3 +80,26 @@ TEST(Scenes, BadScenesNameTheFileAndElement) {
   bad("s7.json", "{\"arm\": \"" + arm + "\", \"meshes\": 1}", {"unknown key \"meshes\""});
   bad("s8.json", "{\"mesh\": \"x.ply\"}", {"s8.json", "arm: must be a file name"});
 }
+
+// The thin objects of the motion benchmark (issue 10): a closed plate 1 mm thick and a closed
+// wire-like tube of radius 2 mm, both procedural.
+TEST(Scenes, ThinObjectsForMotions) {
+  const Scene plate = load_scene(scene_path("plate"));
+  EXPECT_TRUE(plate.closed);
+  const Eigen::AlignedBox3d pb = bounding_box(plate.object);
+  EXPECT_NEAR(pb.max().x() - pb.min().x(), 1e-3, 1e-12);
+  EXPECT_GT(pb.max().z() - pb.min().z(), 0.1);
+  const Scene wire = load_scene(scene_path("wire"));
+  EXPECT_TRUE(wire.closed);
+  const Eigen::AlignedBox3d wb = bounding_box(wire.object);
+  const Vec3 axis = wb.center();
+  int rim = 0;
+  for (const Vec3& v : wire.object.vertices) {
+    const double r = std::hypot(v.x() - axis.x(), v.y() - axis.y());
+    if (r < 1e-9) continue;  // the centres of the fan caps
+    EXPECT_NEAR(r, 2e-3, 1e-12);
+    ++rim;
+  }
+  EXPECT_GE(rim, 64);
+  EXPECT_NEAR(wb.max().z() - wb.min().z(), 1.0, 1e-12);
+}
