@@ -57,7 +57,7 @@ std::vector<Motion> thin_motions(const ArmDescription& arm, const ExactObject& o
 std::vector<Motion> grazing_motions(const ArmDescription& arm, const ExactObject& object, CapModel caps,
                                     std::size_t count, std::uint64_t seed, double band) {
   std::vector<Motion> out;
-  const std::vector<Motion> thin = thin_motions(arm, object, caps, count, seed, 200 * count + 200);
+  const std::vector<Motion> thin = thin_motions(arm, object, caps, 5 * count, seed, 1000 * count + 1000);
   for (const auto& [q0, q1] : thin) {
     if (out.size() + 2 > count) break;
     // A free motion from q0 to a nearby q0' (the first tenth of the thin motion is often free).
@@ -78,7 +78,8 @@ std::vector<Motion> grazing_motions(const ArmDescription& arm, const ExactObject
       else lo = mid, free = {q0, end};
       found = motion_bound(free.second, hit.second) < band;
     }
-    if (!found) continue;
+    // Keep the contact inside the motion: a colliding end state would be found by any discrete check.
+    if (!found || collide(hit.second, caps, object)) continue;
     out.push_back(free);
     out.push_back(hit);
   }

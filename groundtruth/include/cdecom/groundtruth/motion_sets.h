@@ -8,7 +8,8 @@
 //            q0 → q0' (q0' = q0 + a small step that is free), the end q1(λ) = q0' + λ·(q1 − q0') is
 //            bisected in λ until the two ends of the bracket are less than `band` (1e-4 m) apart in
 //            the motion bound of §2; then the free motion's clearance and the colliding one's
-//            penetration are both below band. Both are kept (free first).
+//            penetration are both below band. Both are kept (free first), and only when the
+//            colliding motion's end state is free, so that its contact lies strictly inside it.
 // The labels these constructions suggest are not the ground truth: that is motion_oracle.h.
 #include <cstdint>
 #include <utility>
