@@ -58,28 +58,31 @@ std::vector<Motion> grazing_motions(const ArmDescription& arm, const ExactObject
                                     std::size_t count, std::uint64_t seed, double band) {
   std::vector<Motion> out;
   const std::vector<Motion> thin = thin_motions(arm, object, caps, 5 * count, seed, 1000 * count + 1000);
+  auto scaled = [](const Arm& q, double t) {
+    Arm r = q;
+    for (Section& sec : r.sections) sec.s *= t;
+    return r;
+  };
   for (const auto& [q0, q1] : thin) {
     if (out.size() + 2 > count) break;
-    // A free motion from q0 to a nearby q0' (the first tenth of the thin motion is often free).
-    const Arm near = interpolate(q0, q1, 1e-3);
-    if (check_motion(q0, near, caps, object).collision) continue;
-    // Both motions start at q0; at any τ their states differ by τ·(end_hi − end_lo), which moves the
-    // arm by at most M(end_lo, end_hi) (§2). Once that is below `band`, the free motion comes within
-    // band of the object and the colliding one penetrates it by less than band.
-    double lo = 0, hi = 1;  // end(λ) = near + λ·(q1 − near): free at lo, colliding at hi
-    Motion free{q0, near}, hit{q0, q1};
-    bool found = false;
-    for (int it = 0; it < 80 && !found; ++it) {
+    // The family t ↦ (q0, q1) with every section length × t keeps the motion's shape; short arms
+    // (t = 0.05) clear the object, t = 1 collides. Bisection in t until the lengths differ by less
+    // than band between the two kept motions (finer makes the certified checks near contact costly).
+    Motion free{scaled(q0, 0.05), scaled(q1, 0.05)}, hit{q0, q1};
+    if (check_motion(free.first, free.second, caps, object).collision) continue;
+    double lo = 0.05, hi = 1, length = 0;
+    for (std::size_t i = 0; i < q0.sections.size(); ++i) length += std::max(q0.sections[i].s, q1.sections[i].s);
+    bool ok = true;
+    while ((hi - lo) * length > band && ok) {  // lengths change by < band across the bracket
       const double mid = 0.5 * (lo + hi);
-      const Arm end = interpolate(near, q1, mid);
-      const MotionCheckResult r = check_motion(q0, end, caps, object);
-      if (r.exhausted) break;  // undecided within the budget: drop the candidate
-      if (r.collision) hi = mid, hit = {q0, end};
-      else lo = mid, free = {q0, end};
-      found = motion_bound(free.second, hit.second) < band;
+      const Motion m{scaled(q0, mid), scaled(q1, mid)};
+      const MotionCheckResult r = check_motion(m.first, m.second, caps, object);
+      if (r.exhausted) ok = false;  // undecided within the budget: drop the candidate
+      else if (r.collision) hi = mid, hit = m;
+      else lo = mid, free = m;
     }
     // Keep the contact inside the motion: a colliding end state would be found by any discrete check.
-    if (!found || collide(hit.second, caps, object)) continue;
+    if (!ok || collide(hit.first, caps, object) || collide(hit.second, caps, object)) continue;
     out.push_back(free);
     out.push_back(hit);
   }

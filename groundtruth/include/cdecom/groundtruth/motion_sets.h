@@ -4,12 +4,13 @@
 //            parameter (κ, s clamped to their ranges; φ unwrapped). fraction 0.2: short; 1: long.
 //   thin     random short motions kept when both ends are free and the motion collides (found by the
 //            certified test of §3), i.e. the collision lies strictly between the end states.
-//   grazing  pairs near the free/colliding boundary: from a thin motion q0 → q1 and the free motion
-//            q0 → q0' (q0' = q0 + a small step that is free), the end q1(λ) = q0' + λ·(q1 − q0') is
-//            bisected in λ until the two ends of the bracket are less than `band` (1e-4 m) apart in
-//            the motion bound of §2; then the free motion's clearance and the colliding one's
-//            penetration are both below band. Both are kept (free first), and only when the
-//            colliding motion's end state is free, so that its contact lies strictly inside it.
+//   grazing  pairs near the free/colliding boundary: a thin motion (q0, q1) with every section
+//            length scaled by t (t = 0.05 free, t = 1 colliding) is bisected in t until the lengths
+//            of the bracket's two motions differ by less than band (1e-4 m), and the
+//            free and colliding motions of the last bracket are both kept (free first), only when
+//            the colliding motion's end states are free (its contact lies inside the motion). The
+//            two are that close, so the free one's clearance and the colliding one's penetration
+//            are both expected of the order of band (the ground truth, not this construction, decides).
 // The labels these constructions suggest are not the ground truth: that is motion_oracle.h.
 #include <cstdint>
 #include <utility>
