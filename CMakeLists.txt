@@ -54,6 +54,15 @@ if(NOT CDECOM_CORE_ONLY)
   add_subdirectory(apps)
   add_subdirectory(benchmarks)
 endif()
+
+# ---- Python bindings (python/): pybind11 and NumPy from Debian, for /usr/bin/python3 ----------
+# Forced: the python3 first on PATH may be a pyenv build that sees none of Debian's python3-*.
+option(CDECOM_PYTHON "Build the Python module into build/python/cdecom (python/README.md)" ON)
+if(NOT CDECOM_CORE_ONLY AND CDECOM_PYTHON)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the cdecom module" FORCE)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
 if(CDECOM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -27,3 +27,8 @@ endif()
 # find_package(cdecom) after cmake --install gives a working cdecom::core.
 add_test(NAME Install.FindPackageAndLinkCore
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# The Python module's pytest suite (tests/python), when the module is built.
+if(TARGET cdecom_python)
+  add_subdirectory(python)
+endif()
