@@ -110,10 +110,12 @@ def test_separation_never_exceeds_a_sampled_pair(teapot_scene):
 @pytest.mark.parametrize("caps", ["flat", "round"])
 def test_identical_to_the_cpp_api(tmp_path, teapot_scene, caps):
     # cdecom check runs the same core from C++ on the same doubles (%.17g round-trips).
-    q = np.vstack([teapot_scene.arm.random(150, seed=3),
+    exact = cdecom.Exact(teapot_scene, caps=caps)
+    pool = teapot_scene.arm.random(3000, seed=3)
+    outer = pool[exact.distance(pool).section > 0][:40]  # most configurations meet section 1 first
+    q = np.vstack([pool[:150], outer,
                    np.loadtxt(DATASETS / "configs" / "paper_table2_teapot.csv", delimiter=",", skiprows=1)])
     hit, dist = cli_check(tmp_path, DATASETS / "scenes" / "teapot.json", q, "exact", caps)
-    exact = cdecom.Exact(teapot_scene, caps=caps)
     np.testing.assert_array_equal(exact.collide(q), hit)
     np.testing.assert_array_equal(exact.distance(q).distance, dist)
     assert 0 < hit.sum() < len(q)
