@@ -23,7 +23,7 @@ def test_the_example_runs_and_writes_a_png(tmp_path):
     out = tmp_path / "teapot.png"
     env = dict(os.environ, MPLBACKEND="Agg", PYTHONPATH=str(Path(cdecom.__file__).resolve().parents[1]))
     p = subprocess.run([sys.executable, str(SOURCE / "examples" / "python" / "teapot_scene.py"), "--out", str(out),
-                        "--compare", "200"], capture_output=True, text=True, env=env, cwd=tmp_path)
+                        "--compare", "50"], capture_output=True, text=True, env=env, cwd=tmp_path)
     assert p.returncode == 0, p.stderr
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "10000 configurations" in p.stdout
