@@ -125,6 +125,20 @@ BENCHMARK_CAPTURE(BM_Batch, teapot_all_cores, std::string("teapot"), 0u)->UseRea
 BENCHMARK_CAPTURE(BM_Batch, teapot_one_core, std::string("teapot"), 1u)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Batch, bunny_all_cores, std::string("bunny"), 0u)->UseRealTime();
 
+// The Python module's reference (python/README.md): one collide_batch call over 100,000 seeded
+// configurations of the teapot scene (seed 2012, as Arm.random(100000, 2012) gives them).
+void BM_Batch100k(benchmark::State& state) {
+  const Fixture& f = fixture("teapot");
+  static const std::vector<Arm> arms = random_configurations(f.scene.arm, 100000, 2012);
+  for (auto _ : state) {
+    auto hits = collide_batch(arms, CapModel::flat, f.object, {}, 0);
+    benchmark::DoNotOptimize(hits.data());
+  }
+  state.counters["configs_per_s"] =
+      benchmark::Counter(static_cast<double>(arms.size()) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Batch100k)->Name("Batch100k/teapot/all_cores")->UseRealTime()->Unit(benchmark::kMillisecond);
+
 // The kernel alone: random (sub-arc, triangle) pairs near the arc, like the pairs the BVH lets through.
 void BM_Kernel(benchmark::State& state) {
   std::mt19937_64 rng(5);
