@@ -9,3 +9,7 @@ foreach(file ${CDECOM_PYTEST_FILES})
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CDECOM_SOURCE_DIR=${PROJECT_SOURCE_DIR};CDECOM_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};CDECOM_BUILD_DIR=${PROJECT_BINARY_DIR}"
     LABELS python)
 endforeach()
+
+# cmake --install gives an importable package.
+add_test(NAME Python.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_and_import.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Python.install PROPERTIES LABELS python)
