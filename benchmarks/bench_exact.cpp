@@ -137,7 +137,8 @@ void BM_Batch100k(benchmark::State& state) {
   state.counters["configs_per_s"] =
       benchmark::Counter(static_cast<double>(arms.size()) * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Batch100k)->Name("Batch100k/teapot/all_cores")->UseRealTime()->Unit(benchmark::kMillisecond);
+// Process CPU time (all threads) beside the wall time: on a shared machine the work done is steadier.
+BENCHMARK(BM_Batch100k)->Name("Batch100k/teapot/all_cores")->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // The kernel alone: random (sub-arc, triangle) pairs near the arc, like the pairs the BVH lets through.
 void BM_Kernel(benchmark::State& state) {

@@ -31,8 +31,11 @@ def cpp(bench, repetitions):
     rows = [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
     batch = [b["real_time"] * scale[b["time_unit"]] for b in rows if b["name"].startswith("Batch100k")]
+    batch_cpu = [b["cpu_time"] * scale[b["time_unit"]] for b in rows if b["name"].startswith("Batch100k")]  # all threads
     single = [b["real_time"] * scale[b["time_unit"]] * 1e6 for b in rows if b["name"].startswith("Exact/")]
-    return {"batch_s": batch, "single_us": single}
+    # CPU time of the one benchmark thread: less disturbed by other processes than wall time.
+    single_cpu = [b["cpu_time"] * scale[b["time_unit"]] * 1e6 for b in rows if b["name"].startswith("Exact/")]
+    return {"batch_s": batch, "batch_cpu_s": batch_cpu, "single_us": single, "single_cpu_us": single_cpu}
 
 
 def python_side(repetitions):
@@ -43,20 +46,22 @@ def python_side(repetitions):
     exact = cdecom.Exact(scene)
     q = scene.arm.random(100000, seed=2012)
     exact.collide(q[:1000])  # warm up threads and pages
-    batch = []
+    batch, batch_cpu = [], []
     for _ in range(repetitions):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()  # process_time: every thread
         hits = exact.collide(q)
         batch.append(time.perf_counter() - t0)
+        batch_cpu.append(time.process_time() - c0)
     rows = list(scene.arm.random(2000, seed=2012))  # bench_exact's fixture set
-    single = []
+    single, single_cpu = [], []
     for _ in range(repetitions):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         for _ in range(5):
             for r in rows:
                 exact.collide(r)
         single.append((time.perf_counter() - t0) / (5 * len(rows)) * 1e6)
-    return {"batch_s": batch, "single_us": single, "colliding": float(np.mean(hits))}
+        single_cpu.append((time.thread_time() - c0) / (5 * len(rows)) * 1e6)
+    return {"batch_s": batch, "batch_cpu_s": batch_cpu, "single_us": single, "single_cpu_us": single_cpu, "colliding": float(np.mean(hits))}
 
 
 def main():
@@ -83,17 +88,27 @@ def main():
         "batch_100k": {"python_s": med(py["batch_s"]), "cpp_s": cpp_batch,
                        "cpp_before_s": med(before["batch_s"]), "cpp_after_s": med(after["batch_s"]),
                        "python_configs_per_s": 100000 / med(py["batch_s"]), "cpp_configs_per_s": 100000 / cpp_batch,
-                       "ratio_python_over_cpp": med(py["batch_s"]) / cpp_batch},
+                       "ratio_python_over_cpp": med(py["batch_s"]) / cpp_batch,
+                       "python_cpu_s": med(py["batch_cpu_s"]),
+                       "cpp_cpu_s": med(before["batch_cpu_s"] + after["batch_cpu_s"]),
+                       "cpu_ratio_python_over_cpp": med(py["batch_cpu_s"]) / med(before["batch_cpu_s"] + after["batch_cpu_s"])},
         "single_collide": {"python_us": med(py["single_us"]), "cpp_us": cpp_single,
                            "cpp_before_us": med(before["single_us"]), "cpp_after_us": med(after["single_us"]),
-                           "overhead_us": med(py["single_us"]) - cpp_single},
+                           "overhead_us": med(py["single_us"]) - cpp_single,
+                           "python_cpu_us": med(py["single_cpu_us"]),
+                           "cpp_cpu_us": med(before["single_cpu_us"] + after["single_cpu_us"]),
+                           "overhead_cpu_us": med(py["single_cpu_us"]) - med(before["single_cpu_us"] + after["single_cpu_us"])},
         "raw": {"cpp_before": before, "python": py, "cpp_after": after},
     }
     b, s = result["batch_100k"], result["single_collide"]
     print(f"batch, 100,000 teapot configurations: Python {b['python_s'] * 1e3:.1f} ms, C++ {b['cpp_s'] * 1e3:.1f} ms "
           f"(before {b['cpp_before_s'] * 1e3:.1f}, after {b['cpp_after_s'] * 1e3:.1f}); ratio {b['ratio_python_over_cpp']:.3f}")
+    print(f"batch, process CPU time (all threads): Python {b['python_cpu_s']:.3f} s, C++ {b['cpp_cpu_s']:.3f} s; "
+          f"ratio {b['cpu_ratio_python_over_cpp']:.3f}")
     print(f"single collide(q): Python {s['python_us']:.3f} us, C++ {s['cpp_us']:.3f} us "
           f"(before {s['cpp_before_us']:.3f}, after {s['cpp_after_us']:.3f}); overhead {s['overhead_us']:.3f} us")
+    print(f"single collide(q), thread CPU time: Python {s['python_cpu_us']:.3f} us, C++ {s['cpp_cpu_us']:.3f} us; "
+          f"overhead {s['overhead_cpu_us']:.3f} us")
     print(f"load average {result['load_average'][0]:.2f}: noisy, machine shared")
     if args.out:
         out = Path(args.out)
