@@ -25,7 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def cpp(bench, repetitions):
     out = subprocess.run(
-        [str(bench), "--benchmark_filter=^(Batch100k/teapot/all_cores/real_time|Exact/collide/teapot/flat/bvh/single_shot)$",
+        [str(bench), "--benchmark_filter=^(Batch100k/teapot/all_cores(/.*)?|Exact/collide/teapot/flat/bvh/single_shot)$",
          "--benchmark_format=json", f"--benchmark_repetitions={repetitions}", "--benchmark_min_time=0.5"],
         check=True, capture_output=True, text=True).stdout
     rows = [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
