@@ -1,7 +1,9 @@
 # The Python module `cdecom` (architecture.md "Layout": python/ wraps core, io and the methods).
 # Built into build/python/cdecom/ (the package: __init__.py beside the compiled _cdecom), so
 # PYTHONPATH=build/python /usr/bin/python3 -c "import cdecom" works straight after the build.
-pybind11_add_module(cdecom_python MODULE
+# NO_EXTRAS: no link-time optimisation (the core comes in as ordinary static libraries anyway) and
+# no stripping, so the module builds like every other target.
+pybind11_add_module(cdecom_python MODULE NO_EXTRAS
   src/module.cpp src/convert.cpp src/bind_objects.cpp src/bind_queries.cpp)
 target_link_libraries(cdecom_python PRIVATE cdecom::methods cdecom::io cdecom::core nlohmann_json::nlohmann_json)
 set(CDECOM_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/cdecom)
