@@ -17,11 +17,13 @@ int mesh_info(int argc, char** argv) {
   const Vec3 lo = box.min(), hi = box.max(), size = box.sizes();
   const MeshTopology& t = m.topology;
   std::printf("file:               %s\n", m.path.c_str());
+  std::printf("reader:             %s\n", m.reader.c_str());
+  std::printf("precision:          %s\n", m.precision.c_str());
   std::printf("meshes in file:     %zu (each taken once, node transforms not applied)\n", m.source_meshes);
   std::printf("triangles read:     %zu\n", m.triangles_read);
   std::printf("zero-area dropped:  %zu\n", m.degenerate_dropped);
   std::printf("triangles kept:     %zu\n", m.mesh.triangles.size());
-  std::printf("vertices:           %zu (coordinates read as 32-bit floats by assimp)\n", m.mesh.vertices.size());
+  std::printf("vertices:           %zu\n", m.mesh.vertices.size());
   if (m.non_triangles_ignored) std::printf("points/lines ignored: %zu\n", m.non_triangles_ignored);
   if (t.closed())
     std::printf("closed:             yes (a solid: containment counts)\n");

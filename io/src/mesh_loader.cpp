@@ -14,6 +14,8 @@
 #include <sstream>
 
 #include "cdecom/error.h"
+#include "cdecom/io/mesh_reader_double.h"
+#include "triangulate_polygon.h"
 
 namespace cdecom {
 
@@ -45,23 +47,6 @@ bool zero_area(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double u = std::numeric_limits<double>::epsilon() / 2;
   const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
   return (b - a).cross(c - a).norm() <= 64 * u * longest2;
-}
-
-// assimp silently skips an OBJ face line with fewer than three vertices; such a file is malformed
-// (points are 'p' and lines 'l' in OBJ), so it is rejected with its line number instead.
-void check_obj_faces(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  for (std::size_t no = 1; std::getline(in, line); ++no) {
-    std::istringstream ss(line);
-    std::string tag, ref;
-    if (!(ss >> tag) || tag != "f") continue;
-    int refs = 0;
-    while (ss >> ref) ++refs;
-    if (refs < 3)
-      throw InputError(path + ": line " + std::to_string(no) + ": a face ('f') needs at least 3 vertices (got " +
-                       std::to_string(refs) + ")");
-  }
 }
 
 // OFF and PLY headers declare element counts that assimp reserves memory for before reading them
@@ -104,21 +89,18 @@ bool has_extension(const std::string& path, const std::string& ext) {
 
 }  // namespace
 
-LoadedMesh load_mesh(const std::string& path, const MeshPose& pose) {
-  pose.validate();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
-  if (std::filesystem::file_size(path, ec) == 0) throw InputError(path + ": file is empty");
-  if (!std::ifstream(path).good()) throw InputError(path + ": cannot be opened for reading");
+namespace {
 
-  if (has_extension(path, ".obj")) check_obj_faces(path);
-  if (has_extension(path, ".off")) check_declared_counts(path, false);
-  if (has_extension(path, ".ply")) check_declared_counts(path, true);
+// The file's points and triangles (file coordinates), from either reader.
+struct Triangles {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+};
 
+Triangles read_with_assimp(const std::string& path, LoadedMesh& out) {
   Assimp::Importer importer;
   // Only point/line primitives are sorted out; no step that silently drops or merges faces.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "unknown reason";
@@ -126,14 +108,13 @@ LoadedMesh load_mesh(const std::string& path, const MeshPose& pose) {
   }
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mNumMeshes == 0)
     throw InputError(path + ": contains no mesh (file is empty or holds no geometry)");
-
-  LoadedMesh out;
-  out.path = path;
   out.source_meshes = scene->mNumMeshes;
-  std::map<Vec3, int, LexLess> weld;
+  out.reader = "assimp";
+  out.precision = "float32 (assimp stores coordinates as 32-bit floats)";
+  Triangles t;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
-    std::vector<int> id(mesh->mNumVertices);
+    const int first = static_cast<int>(t.points.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& q = mesh->mVertices[v];
       const Vec3 p(q.x, q.y, q.z);
@@ -143,8 +124,7 @@ LoadedMesh load_mesh(const std::string& path, const MeshPose& pose) {
             << q.y << ", " << q.z << ")";
         throw InputError(msg.str());
       }
-      const Vec3 posed = pose.apply(p);
-      id[v] = weld.emplace(posed, static_cast<int>(weld.size())).first->second;
+      t.points.push_back(p);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
@@ -152,12 +132,69 @@ LoadedMesh load_mesh(const std::string& path, const MeshPose& pose) {
         ++out.non_triangles_ignored;
         continue;
       }
-      ++out.triangles_read;  // aiProcess_Triangulate leaves only triangles of 3 indices
-      out.mesh.triangles.push_back({id[face.mIndices[0]], id[face.mIndices[1]], id[face.mIndices[2]]});
+      // aiProcess_Triangulate leaves only triangles of 3 indices
+      t.triangles.push_back({first + static_cast<int>(face.mIndices[0]), first + static_cast<int>(face.mIndices[1]),
+                             first + static_cast<int>(face.mIndices[2])});
     }
   }
+  return t;
+}
+
+Triangles read_in_double(DoubleFormat format, const std::string& data, const std::string& path, LoadedMesh& out) {
+  PolygonSoup soup = read_polygon_soup(format, data, path);
+  out.source_meshes = soup.meshes;
+  out.non_triangles_ignored = soup.points_or_lines;
+  out.reader = soup.reader;
+  out.precision = soup.precision;
+  Triangles t;
+  for (const auto& polygon : soup.polygons) triangulate_polygon(soup.points, polygon, t.triangles);
+  t.points = std::move(soup.points);
+  return t;
+}
+
+}  // namespace
+
+LoadedMesh load_mesh(const std::string& path, const MeshPose& pose) {
+  pose.validate();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (size == 0) throw InputError(path + ": file is empty");
+  std::ifstream in(path, std::ios::binary);
+  if (!in.good()) throw InputError(path + ": cannot be opened for reading");
+
+  if (has_extension(path, ".off")) check_declared_counts(path, false);
+  if (has_extension(path, ".ply")) check_declared_counts(path, true);
+
+  // OBJ, OFF, PLY and ASCII STL in double (mesh_reader_double.h says why), the rest by assimp.
+  std::string head(84, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const DoubleFormat format = double_format_for(path, head, static_cast<std::size_t>(size));
+
+  LoadedMesh out;
+  out.path = path;
+  Triangles file;
+  if (format != DoubleFormat::none) {
+    std::string data = head;
+    data.resize(static_cast<std::size_t>(size));
+    in.read(data.data() + head.size(), static_cast<std::streamsize>(data.size() - head.size()));
+    data.resize(head.size() + static_cast<std::size_t>(in.gcount()));
+    file = read_in_double(format, data, path, out);
+  } else {
+    file = read_with_assimp(path, out);
+  }
+  out.triangles_read = file.triangles.size();
+
+  // Pose in double, then weld identical posed coordinates.
+  std::map<Vec3, int, LexLess> weld;
+  std::vector<int> id(file.points.size());
+  for (std::size_t v = 0; v < file.points.size(); ++v)
+    id[v] = weld.emplace(pose.apply(file.points[v]), static_cast<int>(weld.size())).first->second;
   out.mesh.vertices.resize(weld.size());
   for (const auto& [p, i] : weld) out.mesh.vertices[i] = p;
+  out.mesh.triangles.reserve(file.triangles.size());
+  for (const auto& t : file.triangles) out.mesh.triangles.push_back({id[t[0]], id[t[1]], id[t[2]]});
 
   // Drop zero-area triangles, judged on the file's own coordinates scaled by the pose (rigid
   // motions do not change areas); this is where the teapot's 32 collapsed triangles go.

@@ -1,5 +1,7 @@
 #pragma once
-// Loading object meshes through assimp (PLY, OBJ, STL, OFF, Collada, glTF, ...), validated.
+// Loading object meshes, validated: OBJ, OFF, PLY and ASCII STL through cdecom's own
+// double-precision readers (mesh_reader_double.h), every other format (binary STL, Collada, glTF,
+// 3DS, ...) through assimp.
 //
 // Policy, stated once: polygons are triangulated by assimp (ear clipping, correct for non-convex
 // faces); each mesh of the file is taken once in its own coordinates — node transforms and
@@ -7,9 +9,11 @@
 // geometry once); vertices with identical coordinates are welded; zero-area triangles are dropped
 // and counted (they carry no geometry and give NaN normals); the pose is applied last, in double.
 //
-// Precision: Debian's assimp stores coordinates as 32-bit floats (ai_real = float), so a file's
-// coordinates are rounded to float on load (relative error ≤ 6e-8). Every exact answer is exact
-// for the mesh as loaded; give coordinates that floats represent when a test needs them to the bit.
+// Precision (issue 16): a decimal coordinate in OBJ, OFF, ASCII PLY or ASCII STL is read as the
+// nearest double, and binary PLY as stored (float or double), so the exact answers are for the
+// mesh the user gave. Debian's assimp stores coordinates as 32-bit floats (ai_real = float): files
+// it reads are rounded to float (relative error ≤ 6e-8); binary STL is float32 by definition.
+// LoadedMesh::reader and ::precision say which applied.
 #include <cstddef>
 #include <string>
 
@@ -38,6 +42,8 @@ struct LoadedMesh {
   std::size_t triangles_read = 0;     // triangles after triangulation, before dropping
   std::size_t degenerate_dropped = 0; // zero-area triangles removed
   std::size_t non_triangles_ignored = 0;  // point and line primitives (not surfaces)
+  std::string reader;                 // "cdecom obj", "cdecom ply (binary little-endian)", "assimp", ...
+  std::string precision;              // how the coordinates were read, e.g. "float32 (assimp)"
   MeshTopology topology;
 };
 
