@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -76,9 +77,14 @@ void check_declared_counts(const std::string& path, bool ply) {
       break;
     }
   }
-  if (declared > size)
-    throw InputError(path + ": line " + std::to_string(no) + ": header declares " + std::to_string(static_cast<long long>(declared)) +
+  if (declared > size) {
+    // %.15g, not a cast to an integer: a declared count beyond long long's range made the cast
+    // undefined (found by fuzz_mesh_off and fuzz_mesh_ply under UBSan).
+    char count[32];
+    std::snprintf(count, sizeof count, "%.15g", declared);
+    throw InputError(path + ": line " + std::to_string(no) + ": header declares " + count +
                      " elements but the file has only " + std::to_string(static_cast<long long>(size)) + " bytes");
+  }
 }
 
 bool has_extension(const std::string& path, const std::string& ext) {

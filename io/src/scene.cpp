@@ -15,6 +15,10 @@ namespace {
 
 using nlohmann::json;
 
+// Procedural objects up to ten million triangles: far beyond any scene of the benchmarks, and
+// small enough that a typo cannot ask for more memory than the machine has.
+constexpr double kMaxTriangles = 1e7;
+
 struct Reader {
   std::string source;
   [[noreturn]] void fail(const std::string& what) const { throw InputError(source + ": " + what); }
@@ -23,6 +27,15 @@ struct Reader {
     const double v = j[key].get<double>();
     if (!std::isfinite(v)) fail(key + ": must be finite");
     return v;
+  }
+  // A count: an integer in [lo, hi]. Checked before the cast, which is undefined beyond int's range
+  // (UBSan would report it; seen while writing fuzz_scene_json).
+  int integer(const json& j, const std::string& key, double lo, double hi) const {
+    const double v = number(j, key);
+    if (v != std::floor(v) || v < lo || v > hi)
+      fail(key + ": must be an integer from " + std::to_string(static_cast<long long>(lo)) + " to " +
+           std::to_string(static_cast<long long>(hi)));
+    return static_cast<int>(v);
   }
   Vec3 triple(const json& j, const std::string& key, const Vec3& fallback) const {
     if (!j.contains(key)) return fallback;
@@ -46,14 +59,15 @@ TriangleMesh procedural_object(const json& p, const Reader& r, std::string& desc
   try {
     if (shape == "sphere")
       return make_sphere_with_triangles(r.triple(p, "centre", Vec3::Zero()), r.number(p, "radius"),
-                                        static_cast<int>(r.number(p, "triangles")));
+                                        r.integer(p, "triangles", 12, kMaxTriangles));
     if (shape == "box") return make_box(r.triple(p, "min", Vec3::Zero()), r.triple(p, "max", Vec3::Zero()));
     if (shape == "cylinder")
       return make_cylinder(r.triple(p, "base", Vec3::Zero()), r.number(p, "radius"), r.number(p, "height"),
-                           static_cast<int>(r.number(p, "segments")));
+                           r.integer(p, "segments", 3, kMaxTriangles / 4));
     if (shape == "clutter")
       return make_box_clutter(r.triple(p, "min", Vec3::Zero()), r.triple(p, "max", Vec3::Zero()),
-                              static_cast<int>(r.number(p, "count")), static_cast<std::uint64_t>(r.number(p, "seed")));
+                              r.integer(p, "count", 1, kMaxTriangles / 12),
+                              static_cast<std::uint64_t>(r.integer(p, "seed", 0, 2147483647)));
   } catch (const InputError& e) {
     r.fail(std::string("procedural ") + e.what());
   }
@@ -87,6 +101,7 @@ Scene load_scene(const std::string& path) {
   };
   Scene scene;
   scene.path = path;
+  if (doc.contains("name") && !doc["name"].is_string()) r.fail("name: must be a string");
   scene.name = doc.value("name", std::filesystem::path(path).stem().string());
   scene.arm = load_arm_description(relative("arm"));
   if (doc.contains("mesh") == doc.contains("procedural")) r.fail("give exactly one of \"mesh\" and \"procedural\"");

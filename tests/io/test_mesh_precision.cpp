@@ -168,6 +168,9 @@ TEST(MeshPrecision, BadDoubleReaderInputNamesTheLineAndRule) {
         load_mesh(write_file("noz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n0 0\n"));
       },
       {"noz.ply", "x, y and z"});
+  // A declared count beyond long long (found by fuzz_mesh_off: the message's integer cast was undefined).
+  expect_input_error([] { load_mesh(write_file("huge-count.off", "OFF\n6e107 1 0\n0 0 0\n")); },
+                     {"huge-count.off", "header declares 6e+107 elements"});
   expect_input_error([] { load_mesh(write_file("fmt.ply", "ply\nelement vertex 0\nend_header\n")); }, {"fmt.ply", "no 'format'"});
 }
 

@@ -78,5 +78,13 @@ TEST(Scenes, BadScenesNameTheFileAndElement) {
   bad("s5.json", "{\"arm\": \"" + arm + "\", \"mesh\": \"x.ply\", \"scale\": \"big\"}", {"s5.json", "scale: must be a number"});
   bad("s6.json", "{\"arm\": \"" + arm + "\", \"mesh\": \"x.ply\", \"translate\": [1, 2]}", {"translate", "three numbers"});
   bad("s7.json", "{\"arm\": \"" + arm + "\", \"meshes\": 1}", {"unknown key \"meshes\""});
+  // Seen while writing fuzz_scene_json: a count beyond int was cast (undefined behaviour), a non-string name threw
+  // nlohmann's type_error instead of InputError.
+  bad("s8.json", "{\"arm\": \"" + arm + "\", \"procedural\": {\"shape\": \"sphere\", \"radius\": 1, \"triangles\": 1e300}}",
+      {"s8.json", "triangles: must be an integer from 12 to 10000000"});
+  bad("s9.json", "{\"arm\": \"" + arm + "\", \"procedural\": {\"shape\": \"cylinder\", \"radius\": 1, \"height\": 1, \"segments\": 3.5}}",
+      {"s9.json", "segments: must be an integer"});
+  bad("s10.json", "{\"name\": 5, \"arm\": \"" + arm + "\", \"procedural\": {\"shape\": \"box\", \"max\": [1, 1, 1]}}",
+      {"s10.json", "name: must be a string"});
   bad("s8.json", "{\"mesh\": \"x.ply\"}", {"s8.json", "arm: must be a file name"});
 }
