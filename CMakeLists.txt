@@ -43,6 +43,22 @@ if(NOT CDECOM_CORE_ONLY)
                  "benchmark ${benchmark_VERSION}")
 endif()
 
+# ---- robustness builds (issue 16): sanitizers for the test suite, libFuzzer targets -------------
+# Each in its own build directory: build-asan (.ci/run), build-fuzz (scripts/fuzz).
+option(CDECOM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CDECOM_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; implies the sanitizers)" OFF)
+if(CDECOM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "CDECOM_FUZZ=ON needs clang (libFuzzer): configure with CXX=clang++ (Debian package clang)")
+endif()
+if(CDECOM_SANITIZE OR CDECOM_FUZZ)
+  # Every UB report stops the program, so a test or fuzz run cannot pass over one.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CDECOM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Where scripts/fetch-datasets caches the paper's meshes (ignored by git).
 set(CDECOM_DATASET_CACHE "${PROJECT_SOURCE_DIR}/datasets/cache" CACHE PATH "Fetched dataset folder")
 
@@ -57,6 +73,9 @@ endif()
 if(CDECOM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CDECOM_FUZZ AND NOT CDECOM_CORE_ONLY)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---- install and export cdecom::core for find_package(cdecom) ----------------------------------
