@@ -12,6 +12,7 @@ function(cdecom_add_test name)
     CDECOM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   cdecom_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set_property(GLOBAL APPEND PROPERTY CDECOM_TEST_BINARIES ${name})
 endfunction()
 
 add_subdirectory(core)
@@ -27,3 +28,13 @@ endif()
 # find_package(cdecom) after cmake --install gives a working cdecom::core.
 add_test(NAME Install.FindPackageAndLinkCore
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# The sanitizer job (.ci/run) builds only what the tests run: every test binary and the program.
+# It skips the tests labelled slow (the benchmark pipeline: smoke run, kill and restart), report
+# (LaTeX) and install (links an uninstrumented consumer against the instrumented core).
+set_tests_properties(Install.FindPackageAndLinkCore PROPERTIES LABELS install)
+get_property(_cdecom_test_binaries GLOBAL PROPERTY CDECOM_TEST_BINARIES)
+add_custom_target(cdecom_test_binaries DEPENDS ${_cdecom_test_binaries})
+if(TARGET cdecom)
+  add_dependencies(cdecom_test_binaries cdecom)
+endif()
