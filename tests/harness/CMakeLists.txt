@@ -5,7 +5,7 @@ set_tests_properties(Harness.SmokePipeline PROPERTIES TIMEOUT 300)
 # The motion benchmark at smoke size through its table script.
 add_test(NAME Harness.SmokeMotion
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_motion.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Harness.SmokeMotion PROPERTIES TIMEOUT 300)
+set_tests_properties(Harness.SmokeMotion PROPERTIES TIMEOUT 300 LABELS slow)
 
 # Fault tolerance (issue 16): the smoke pipeline killed (SIGTERM/SIGKILL) and restarted gives the
 # uninterrupted run's tables; no half-written file. Labelled slow: the sanitizer job skips it.
