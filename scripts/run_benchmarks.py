@@ -21,9 +21,14 @@ import bench  # noqa: E402
 import results  # noqa: E402
 
 
+def tmp_prefix(i, n):
+    return ".tmp-shard-%d-of-%d-" % (i, n)
+
+
 def run_shard(binary, profile, i, n, out_path, fp):
     os.makedirs(os.path.dirname(out_path), exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(out_path), prefix=".tmp-shard-", suffix=".json")
+    # Named by its shard, so that a shard's own restart removes its leftovers and no other's.
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(out_path), prefix=tmp_prefix(i, n), suffix=".json")
     os.close(fd)
     try:
         # The shard's own context: where it ran, from which sources, and how loaded the machine was
@@ -77,9 +82,18 @@ def main():
     for p in bench.shard_files(args.results, args.profile):
         if not p.endswith("-of-%d.json" % n):
             print("run_benchmarks: removing shard of another split: %s" % p, file=sys.stderr)
-            os.remove(p)
-    for stale in glob.glob(os.path.join(bench.raw_dir(args.results, args.profile), ".tmp-shard-*")):
-        os.remove(stale)
+            try:
+                os.remove(p)
+            except FileNotFoundError:  # a task of the same split beside this one removed it first
+                pass
+    # Leftovers of interrupted runs of the shards this call runs only: other shards of the split may
+    # be running right now beside it (Slurm array tasks, scripts/slurm/submit).
+    for i in todo:
+        for stale in glob.glob(os.path.join(bench.raw_dir(args.results, args.profile), tmp_prefix(i, n) + "*")):
+            try:
+                os.remove(stale)
+            except FileNotFoundError:
+                pass
     fp = bench.fingerprint(args.build)
     start = time.time()
     for i in todo:
