@@ -23,8 +23,16 @@ def fmt_err(x):
 
 
 def main():
-    build = sys.argv[1] if len(sys.argv) > 1 else os.path.join(results.ROOT, "build")
-    files = sorted(glob.glob(os.path.join(results.ROOT, "results", "validation", "validation-*-summary.csv")))
+    # make_exactness_summary.py [BUILD] [--results DIR]: DIR (default the tree's results/) holds
+    # validation/ and receives tables/ (a Slurm run may write elsewhere: scripts/slurm/submit).
+    argv = sys.argv[1:]
+    results_dir = os.path.join(results.ROOT, "results")
+    if "--results" in argv:
+        k = argv.index("--results")
+        results_dir = os.path.abspath(argv[k + 1])
+        del argv[k:k + 2]
+    build = argv[0] if argv else os.path.join(results.ROOT, "build")
+    files = sorted(glob.glob(os.path.join(results_dir, "validation", "validation-*-summary.csv")))
     if not files:
         sys.exit("make_exactness_summary: no results/validation/*-summary.csv (run cdecom validate first)")
     columns = ["scene", "set", "caps", "method", "configs", "oracle_collide", "unresolved", "false_negative",
@@ -46,7 +54,7 @@ def main():
                              fmt_rate(r["false_negative_rate"]), fmt_rate(r["false_positive_rate"]),
                              fmt_err(r["max_distance_error"])])
         sources.append(os.path.relpath(path, results.ROOT))
-    stem = os.path.join(results.ROOT, "results", "tables", "exactness_summary")
+    stem = os.path.join(results_dir, "tables", "exactness_summary")
     meta = results.provenance(build, extra={"sources": sources})
     results.write_table(stem, columns, rows, meta,
                         "Every method against the certified CGAL oracle (cdecom validate): false negatives and "
