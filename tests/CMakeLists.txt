@@ -22,6 +22,7 @@ if(NOT CDECOM_CORE_ONLY)
   add_subdirectory(groundtruth)
   add_subdirectory(report)
   add_subdirectory(harness)
+  add_subdirectory(slurm)   # label slurm: a one-node cluster of this machine (skipped where none starts)
 endif()
 
 # find_package(cdecom) after cmake --install gives a working cdecom::core.

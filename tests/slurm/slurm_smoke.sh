@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# The smoke profile through scripts/slurm/submit on a one-node cluster of this machine.
+#   slurm_smoke.sh match BUILD SRC   the merged tables (benchmarks and the exactness summary) equal
+#                                    those of the local smoke pipeline, timing columns aside
+#   slurm_smoke.sh rerun BUILD SRC   one benchmark task killed: the merge refuses and names it, the
+#                                    rerun command it prints completes the run (and skips the
+#                                    shard that was complete)
+# Exit 77 (CTest skip) with "SKIP: reason" when no cluster can start here. No timing thresholds.
+set -euo pipefail
+mode=$1; build=$2; src=$3
+py=/usr/bin/python3
+tmp=$(mktemp -d)
+chmod 0755 "$tmp"   # munged needs world-execute on every folder above its socket
+cleanup() {
+  "$src/scripts/slurm/cluster" stop "$tmp/cluster" >/dev/null 2>&1 || true
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+fail() {
+  for f in "$tmp"/slurm-results/slurm/smoke/logs/*.out; do [ -f "$f" ] && { echo "--- $f" >&2; tail -n 15 "$f" >&2; }; done
+  echo "slurm_smoke: FAIL: $*" >&2; exit 1
+}
+export PATH=$PATH:/usr/sbin
+
+if ! conf=$("$src/scripts/slurm/cluster" start "$tmp/cluster" 2>"$tmp/cluster-start.err"); then
+  echo "SKIP: no one-node Slurm cluster here: $(grep -m1 'cannot start' "$tmp/cluster-start.err" || tail -n 1 "$tmp/cluster-start.err")"
+  exit 77
+fi
+export "$conf"   # SLURM_CONF=...
+
+# Polls one job until it ends (sbatch --wait polls at 2, 10, 42 s: too slow for short jobs).
+wait_job() {
+  local id=$1 state i
+  for i in $(seq 1 600); do
+    state=$(timeout 10 scontrol -o show job "$id" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | head -n 1 | cut -d= -f2 || true)
+    case "$state" in COMPLETED|FAILED|CANCELLED|TIMEOUT|NODE_FAIL|OUT_OF_MEMORY|PREEMPTED) echo "$state"; return 0 ;; esac
+    sleep 1
+  done
+  echo "NEVER_ENDED"
+}
+job() { $py -c "import json,sys; print(json.load(open(sys.argv[1]))['jobs'].get(sys.argv[2], ''))" \
+          "$out/slurm/smoke/jobs.json" "$1"; }
+out=$tmp/slurm-results
+
+if [ "$mode" = match ]; then
+  "$src/scripts/slurm/submit" --profile smoke --build "$build" --results "$out" --no-report >/dev/null
+  state=$(wait_job "$(job merge)")
+  [ "$state" = COMPLETED ] || fail "merge job ended $state"
+  $py "$src/scripts/check_outputs.py" --results "$out" --build "$build" --profile smoke || fail "outputs incomplete"
+  [ -s "$out/slurm/smoke/run.meta.json" ] || fail "no run.meta.json (per-array wall and CPU times)"
+
+  # The same smoke run locally: the pipeline, and each validation run as scripts/run-validation runs it.
+  local=$tmp/local-results
+  $py "$src/scripts/pipeline.py" --profile smoke --build "$build" --results "$local" --skip-renders >/dev/null 2>&1 \
+    || fail "local smoke pipeline failed"
+  "$src/scripts/run-validation" --profile smoke --list | while read -r scene set caps methods; do
+    "$build/bin/cdecom" validate --scene "$scene" --set "$set" --caps "$caps" --methods "$methods" \
+      --out-dir "$local/validation" >/dev/null 2>&1 || exit 1
+  done || fail "local validation failed"
+  $py "$src/scripts/make_exactness_summary.py" "$build" --results "$local" 2>/dev/null || fail "local summary failed"
+  $py "$src/tests/slurm/compare_tables.py" "$local" "$out" || fail "Slurm tables differ from the local run"
+  # The comparison can fail: change one verdict count in a copy.
+  cp -r "$out/tables" "$tmp/damaged"; mkdir -p "$tmp/d"; mv "$tmp/damaged" "$tmp/d/tables"
+  $py - "$tmp/d/tables/exactness_summary.csv" <<'PY'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+k = rows[0].index("false_negative")
+rows[1][k] = str(int(rows[1][k]) + 1)
+csv.writer(open(sys.argv[1], "w", newline=""), lineterminator="\n").writerows(rows)
+PY
+  if $py "$src/tests/slurm/compare_tables.py" "$local" "$tmp/d" >/dev/null 2>&1; then fail "comparison missed a changed count"; fi
+  echo "slurm_smoke: match ok" >&2
+  exit 0
+fi
+
+[ "$mode" = rerun ] || { echo "usage: slurm_smoke.sh match|rerun BUILD SRC" >&2; exit 2; }
+# Held, so that the task is killed before it can finish, whatever the machine's speed.
+"$src/scripts/slurm/submit" --profile smoke --build "$build" --results "$out" --no-report --hold >/dev/null
+bench=$(job bench); val=$(job validation); merge=$(job merge)
+scancel "${bench}_1"
+scontrol release "$bench,$val"
+state=$(wait_job "$merge")
+[ "$state" = FAILED ] || fail "merge job ended $state with a killed task (expected FAILED: it must refuse)"
+log=$(ls "$out"/slurm/smoke/logs/merge-"$merge".out)
+grep -q "benchmark task 1 (shard 1/2) did not complete" "$log" || fail "merge did not name task 1"
+grep -q "validation task [0-9]* (" "$log" && fail "merge named a validation task that completed"
+rerun=$(sed -n 's/^RERUN: //p' "$log")
+[ -n "$rerun" ] || fail "merge printed no rerun command"
+case "$rerun" in *"--bench-tasks 1 --validation-tasks none"*) ;; *) fail "rerun command is not for task 1 only: $rerun" ;; esac
+[ -f "$out/raw/smoke/shard-0-of-2.json" ] || fail "shard 0 missing"
+[ -f "$out/raw/smoke/shard-1-of-2.json" ] && fail "the killed shard 1 left a shard file"
+before=$(stat -c %Y "$out/raw/smoke/shard-0-of-2.json")
+eval "$rerun" >/dev/null
+[ "$(job validation)" = "" ] || fail "the rerun submitted validation tasks"
+state=$(wait_job "$(job merge)")
+[ "$state" = COMPLETED ] || fail "merge after the rerun ended $state"
+[ "$(stat -c %Y "$out/raw/smoke/shard-0-of-2.json")" = "$before" ] || fail "complete shard 0 was rerun"
+$py "$src/scripts/check_outputs.py" --results "$out" --build "$build" --profile smoke || fail "outputs incomplete after the rerun"
+echo "slurm_smoke: rerun ok" >&2
