@@ -3,8 +3,8 @@
 #   slurm_smoke.sh match BUILD SRC   the merged tables (benchmarks and the exactness summary) equal
 #                                    those of the local smoke pipeline, timing columns aside
 #   slurm_smoke.sh rerun BUILD SRC   one benchmark task killed: the merge refuses and names it, the
-#                                    rerun command it prints completes the run (and skips the
-#                                    shard that was complete)
+#                                    rerun command it prints completes the run; requeued
+#                                    complete tasks skip their outputs
 # Exit 77 (CTest skip) with "SKIP: reason" when no cluster can start here. No timing thresholds.
 set -euo pipefail
 mode=$1; build=$2; src=$3
@@ -89,11 +89,21 @@ rerun=$(sed -n 's/^RERUN: //p' "$log")
 case "$rerun" in *"--bench-tasks 1 --validation-tasks none"*) ;; *) fail "rerun command is not for task 1 only: $rerun" ;; esac
 [ -f "$out/raw/smoke/shard-0-of-2.json" ] || fail "shard 0 missing"
 [ -f "$out/raw/smoke/shard-1-of-2.json" ] && fail "the killed shard 1 left a shard file"
-before=$(stat -c %Y "$out/raw/smoke/shard-0-of-2.json")
+before=$(stat -c %y "$out/raw/smoke/shard-0-of-2.json")
 eval "$rerun" >/dev/null
 [ "$(job validation)" = "" ] || fail "the rerun submitted validation tasks"
 state=$(wait_job "$(job merge)")
 [ "$state" = COMPLETED ] || fail "merge after the rerun ended $state"
-[ "$(stat -c %Y "$out/raw/smoke/shard-0-of-2.json")" = "$before" ] || fail "complete shard 0 was rerun"
+[ "$(stat -c %y "$out/raw/smoke/shard-0-of-2.json")" = "$before" ] || fail "complete shard 0 was rerun"
 $py "$src/scripts/check_outputs.py" --results "$out" --build "$build" --profile smoke || fail "outputs incomplete after the rerun"
+
+# A requeued task (--array with a subset) whose output is complete skips it, as locally.
+vmeta=$(ls "$out"/validation/*-summary.meta.json | head -n 1)
+vbefore=$(stat -c %y "$vmeta")
+"$src/scripts/slurm/submit" --profile smoke --build "$build" --results "$out" --no-report \
+  --bench-tasks 0 --validation-tasks 0 >/dev/null
+state=$(wait_job "$(job merge)")
+[ "$state" = COMPLETED ] || fail "merge after requeuing complete tasks ended $state"
+[ "$(stat -c %y "$out/raw/smoke/shard-0-of-2.json")" = "$before" ] || fail "requeued complete shard 0 was rerun"
+[ "$(stat -c %y "$vmeta")" = "$vbefore" ] || fail "requeued complete validation run was rerun"
 echo "slurm_smoke: rerun ok" >&2
