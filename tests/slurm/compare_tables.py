@@ -9,7 +9,7 @@ import re
 import sys
 
 # Columns that hold times, or are decided by times (a ratio of times, the fastest variant).
-TIMING = re.compile(r"(_ms|_us)(_|$)|seconds|^value$|^ratio_to_exact$|^best$")
+TIMING = re.compile(r"(_ms|_us)(_|$)|seconds|^value$|ratio_to_exact$|^best$")
 # headline_ratios names each family's fastest correct variant in its ratio and numerator.
 TIMING_IN = {"headline_ratios.csv": {"ratio", "numerator"}}
 
