@@ -21,7 +21,8 @@ Plotting: backbone(q, points_per_section), tessellate(q, triangles_per_section, 
 Errors: bad input raises InputError (a ValueError) with the same one-line message as the cdecom
 program (which prints it and exits with status 2); a non-real dtype raises TypeError.
 
-Not yet bound: motion checks (check_motion) and self-collision, which the core does not have yet.
+Exact.check_motion(q0, q1) is the certified motion check. Not yet bound: self-collision, which the
+core does not have yet.
 """
 from ._cdecom import (  # noqa: F401
     Arm,

@@ -14,6 +14,7 @@
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/methods/arm_tessellation.h"
 #include "cdecom/methods/method.h"
+#include "cdecom/motion/certified_motion.h"
 #include "cdecom/query/arm_mesh.h"
 #include "cdecom/query/batch.h"
 #include "convert.h"
@@ -124,6 +125,20 @@ class Exact {
       d = distance_batch(arms(c, radii_), caps_, object_, options_, t);
     }
     return py::cast(distance_arrays(d));
+  }
+
+  // The certified check of the straight motion q0 → q1 (core/motion/certified_motion.h,
+  // motion-and-planning §3): never misses a collision. GIL released while it runs.
+  MotionCheckResult check_motion(const py::handle& q0, const py::handle& q1) {
+    const Configurations a = configurations(q0, radii_.size()), b = configurations(q1, radii_.size());
+    if (a.batch || b.batch) throw InputError("check_motion: q0 and q1 must each be one configuration of shape (3n,)");
+    Arm from, to;
+    fill_arm(a.row(0), radii_, from);
+    fill_arm(b.row(0), radii_, to);
+    MotionCheckOptions options;
+    options.query = options_;
+    py::gil_scoped_release nogil;
+    return cdecom::check_motion(from, to, caps_, object_, options);
   }
 
   const ArmDescription& arm() const { return arm_; }
@@ -290,6 +305,26 @@ distance() over m configurations: the fields of Distance as arrays, one row per 
       .def_readonly("on_object", &DistanceBatch::on_object)
       .def("__len__", [](const DistanceBatch& b) { return b.distance.shape(0); });
 
+  py::class_<MotionCheckResult>(m, "MotionCheck", R"doc(
+The answer of Exact.check_motion(q0, q1): collision (bool); witness_tau, a tau in [0, 1] where the
+arm touches the object (-1 when free); clearance_bound, a certified lower bound on the clearance
+along the whole motion (0 for a collision); exhausted (the query budget ran out: reported as a
+collision, the conservative answer); queries (exact distance queries); seconds; bound (M(q0, q1),
+how far any point of the arm moves per unit of tau).)doc")
+      .def_readonly("collision", &MotionCheckResult::collision)
+      .def_readonly("witness_tau", &MotionCheckResult::witness_tau)
+      .def_readonly("clearance_bound", &MotionCheckResult::clearance_bound)
+      .def_readonly("exhausted", &MotionCheckResult::exhausted)
+      .def_readonly("queries", &MotionCheckResult::queries)
+      .def_readonly("seconds", &MotionCheckResult::seconds)
+      .def_readonly("bound", &MotionCheckResult::bound)
+      .def("__bool__", [](const MotionCheckResult& r) { return r.collision; })
+      .def("__repr__", [](const MotionCheckResult& r) {
+        return std::string("MotionCheck(collision=") + (r.collision ? "True" : "False") +
+               ", witness_tau=" + std::to_string(r.witness_tau) + ", clearance_bound=" +
+               std::to_string(r.clearance_bound) + ", queries=" + std::to_string(r.queries) + ")";
+      });
+
   py::class_<Exact>(m, "Exact", R"doc(
 The exact method: the arm solid (flat or round caps) against a mesh, no tessellation.
 
@@ -305,6 +340,9 @@ gives a bool / a Distance; m give a bool array / a DistanceBatch, computed over 
            "True iff the arm solid meets the object (touching counts); bool array for (m, 3n).")
       .def("distance", &Exact::distance, py::arg("q"), py::arg("threads") = 0,
            "Exact separation with the closest pair: Distance, or DistanceBatch for (m, 3n).")
+      .def("check_motion", &Exact::check_motion, py::arg("q0"), py::arg("q1"),
+           "Certified check of the straight motion q0 -> q1 in (kappa, s, phi) per section (phi not "
+           "wrapped): MotionCheck with collision, witness_tau, clearance_bound, queries, seconds.")
       .def_property_readonly("arm", &Exact::arm)
       .def_property_readonly("caps", &Exact::caps)
       .def_property_readonly("closed", &Exact::closed, "The object is a solid (containment counts).")

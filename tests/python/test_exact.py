@@ -225,3 +225,46 @@ def test_tessellation_lies_inside_the_exact_solid(sphere_scene):
     assert cdecom.Exact(mesh, arm=arm).collide(q)  # vertices on the surface touch the solid
     with pytest.raises(cdecom.InputError):
         cdecom.tessellate(q, 4, arm)
+
+
+def test_check_motion_sliding_beside_a_plane_is_free_with_its_clearance():
+    # A straight section growing from 0.2 m to 0.4 m beside the plane x = W + gap: its clearance
+    # stays exactly gap, so the motion is free and the certified bound is positive and at most gap.
+    gap = 0.01
+    exact = cdecom.Exact(plane_mesh(0, W + gap), arm=cdecom.Arm([W]))
+    r = exact.check_motion(straight(0.2), straight(0.4))
+    assert not r.collision and not r and r.witness_tau == -1
+    assert 0 < r.clearance_bound <= gap + 1e-12
+    assert r.queries >= 2 and r.bound > 0
+
+
+def test_check_motion_never_misses_what_dense_sampling_finds(teapot_scene):
+    # Random motions in the teapot scene: wherever 1,001 evenly spaced states find a colliding one,
+    # the certified check reports a collision, and its witness state really touches the object.
+    exact = cdecom.Exact(teapot_scene)
+    q0, q1 = teapot_scene.arm.random(30, seed=7), teapot_scene.arm.random(30, seed=8)
+    q1 = q0 + 0.2 * (q1 - q0)  # short motions, so both outcomes occur
+    taus = np.linspace(0.0, 1.0, 1001)
+    outcomes = set()
+    for a, b in zip(q0, q1):
+        r = exact.check_motion(a, b)
+        sampled = exact.collide(a + taus[:, None] * (b - a)).any()
+        if sampled:
+            assert r.collision
+        if r.collision and not r.exhausted:
+            assert exact.distance(a + r.witness_tau * (b - a)).distance <= 1e-9
+        if not r.collision:
+            assert r.clearance_bound > 0 and not sampled
+        outcomes.add(bool(r.collision))
+    assert outcomes == {True, False}
+
+
+def test_check_motion_errors_raise_with_the_rule(sphere_scene):
+    exact = cdecom.Exact(sphere_scene)
+    q = sphere_scene.arm.random(2, seed=1)
+    with pytest.raises(cdecom.InputError, match="one configuration"):
+        exact.check_motion(q, q[0])
+    bad = q[1].copy()
+    bad[1] = -0.1  # s1 < 0
+    with pytest.raises(cdecom.InputError):
+        exact.check_motion(q[0], bad)
