@@ -36,7 +36,7 @@ def plot(rows, plots):
         ys = [100.0 * r["missed"] / max(1, r["truth_collide"]) for r in sel]
         ax.scatter(xs, ys, label=m, marker="*" if m == "certified" else "o", s=70 if m == "certified" else 30)
     ax.set_xscale("log")
-    ax.set_xlabel("median time per motion (µs, single-shot; noisy, machine shared)")
+    ax.set_xlabel("median time per motion (µs, single-shot, this machine)")
     ax.set_ylabel("collisions missed (% of ground-truth collisions)")
     ax.set_title("Motion checks: missed collisions against time (one point per scene × motion set)")
     ax.legend(fontsize=7)
@@ -87,7 +87,7 @@ def main():
     os.makedirs(tables, exist_ok=True)
     results.write_table(os.path.join(tables, "motion_checks"), COLUMNS, table, meta,
                         "Motion checks against the motion ground truth: certified and discrete:R[:METHOD] "
-                        "(times single-shot per motion, noisy, machine shared)")
+                        "(times single-shot per motion on this machine; the sidecar records the load)")
     plot(rows, os.path.join(args.results, "plots"))
     print("make_motion_tables: wrote %s/motion_checks.* and plots/motion_missed_vs_time.*" % tables, file=sys.stderr)
 
