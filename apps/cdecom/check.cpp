@@ -60,10 +60,7 @@ int check(int argc, char** argv) {
       std::fprintf(stderr, "check: %zu/%zu configurations\n", k + 1, rows.size());
     }
   }
-  if (opts.has("--out"))
-    write_file_atomically(opts.get("--out"), out.str());
-  else
-    std::fputs(out.str().c_str(), stdout);
+  write_output(opts, out.str());
   return 0;
 }
 

@@ -79,10 +79,7 @@ int check_motion(int argc, char** argv) {
       std::fprintf(stderr, "check-motion: %zu/%zu motions\n", k + 1, q0.size());
     }
   }
-  if (opts.has("--out"))
-    write_file_atomically(opts.get("--out"), out.str());
-  else
-    std::fputs(out.str().c_str(), stdout);
+  write_output(opts, out.str());
   return 0;
 }
 

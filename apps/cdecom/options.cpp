@@ -1,11 +1,13 @@
 #include "options.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "cdecom/error.h"
+#include "cdecom/io/atomic_file.h"
 
 namespace cdecom::cli {
 
@@ -84,6 +86,13 @@ MeshPose parse_pose(const Options& opts) {
   if (opts.has("--rotate-rpy")) pose.rpy = parse_triple(opts.get("--rotate-rpy"), "--rotate-rpy");
   pose.validate();
   return pose;
+}
+
+void write_output(const Options& opts, const std::string& text) {
+  if (opts.has("--out"))
+    write_file_atomically(opts.get("--out"), text);
+  else
+    std::fputs(text.c_str(), stdout);
 }
 
 }  // namespace cdecom::cli

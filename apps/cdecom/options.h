@@ -27,4 +27,7 @@ Vec3 parse_triple(const std::string& text, const std::string& option);
 // --scale, --translate, --rotate-rpy (degrees are not accepted: radians, like everything else).
 MeshPose parse_pose(const Options& opts);
 
+// A table to --out (written atomically) or, without --out, to stdout.
+void write_output(const Options& opts, const std::string& text);
+
 }  // namespace cdecom::cli

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "cdecom/error.h"
 
@@ -40,6 +41,16 @@ void validate_arm(const Arm& arm, CapModel caps) {
            std::abs(sec.kappa) * sec.w);
   }
   if (!arm.base.matrix().allFinite()) throw InputError("arm: base pose must be finite");
+}
+
+void validate_arms(const std::vector<Arm>& arms, CapModel caps) {
+  for (std::size_t k = 0; k < arms.size(); ++k) {
+    try {
+      validate_arm(arms[k], caps);
+    } catch (const InputError& e) {
+      throw InputError("configuration " + std::to_string(k + 1) + ": " + e.what());
+    }
+  }
 }
 
 }  // namespace cdecom

@@ -188,7 +188,7 @@ class MethodObject {
       py::gil_scoped_release nogil;
       std::lock_guard<std::mutex> lock(mutex_);
       const std::vector<Arm> a = arms(c, radii_);
-      validate_all(a, caps_);
+      validate_arms(a, caps_);
       for (std::size_t k = 0; k < a.size(); ++k) {
         method_->set_configuration(a[k]);
         hits[k] = method_->collide();
@@ -212,7 +212,7 @@ class MethodObject {
       py::gil_scoped_release nogil;
       std::lock_guard<std::mutex> lock(mutex_);
       const std::vector<Arm> a = arms(c, radii_);
-      validate_all(a, caps_);
+      validate_arms(a, caps_);
       for (std::size_t k = 0; k < a.size(); ++k) {
         method_->set_configuration(a[k]);
         const std::optional<double> d = method_->distance();

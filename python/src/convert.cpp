@@ -69,14 +69,4 @@ std::vector<double> radii_of(const ArmDescription& arm) {
   return r;
 }
 
-void validate_all(const std::vector<Arm>& arms, CapModel caps) {
-  for (std::size_t k = 0; k < arms.size(); ++k) {
-    try {
-      validate_arm(arms[k], caps);
-    } catch (const InputError& e) {
-      throw InputError("configuration " + std::to_string(k + 1) + ": " + e.what());
-    }
-  }
-}
-
 }  // namespace cdecom::python

@@ -36,8 +36,4 @@ py::array_t<double, py::array::c_style> real_array(const py::handle& a, const st
 CapModel caps_from(const std::string& caps);
 std::vector<double> radii_of(const ArmDescription& arm);
 
-// The same rule core's batch states: every configuration validated before any work, the first bad
-// one named "configuration k:" (1-based).
-void validate_all(const std::vector<Arm>& arms, CapModel caps);
-
 }  // namespace cdecom::python

@@ -31,4 +31,8 @@ struct Arm {
 // at least one section, all values finite, s > 0, w > 0, and |kappa|*w < 1 for flat caps.
 void validate_arm(const Arm& arm, CapModel caps);
 
+// validate_arm for every configuration of a batch, before any is used; the message names the
+// configuration (1-based): "configuration K: ...".
+void validate_arms(const std::vector<Arm>& arms, CapModel caps);
+
 }  // namespace cdecom

@@ -11,16 +11,6 @@
 namespace cdecom {
 namespace {
 
-void validate_all(const std::vector<Arm>& arms, CapModel caps) {
-  for (std::size_t k = 0; k < arms.size(); ++k) {
-    try {
-      validate_arm(arms[k], caps);
-    } catch (const InputError& e) {
-      throw InputError("configuration " + std::to_string(k + 1) + ": " + e.what());
-    }
-  }
-}
-
 // Runs body(k) for k in [0, n) on contiguous blocks; rethrows the first block's exception.
 template <class Body>
 void parallel_blocks(std::size_t n, unsigned threads, Body body) {
@@ -52,7 +42,7 @@ void parallel_blocks(std::size_t n, unsigned threads, Body body) {
 
 std::vector<std::uint8_t> collide_batch(const std::vector<Arm>& arms, CapModel caps, const ExactObject& object,
                                         const QueryOptions& options, unsigned threads) {
-  validate_all(arms, caps);
+  validate_arms(arms, caps);
   std::vector<std::uint8_t> out(arms.size(), 0);
   parallel_blocks(arms.size(), threads, [&](std::size_t k) { out[k] = collide(arms[k], caps, object, options); });
   return out;
@@ -61,7 +51,7 @@ std::vector<std::uint8_t> collide_batch(const std::vector<Arm>& arms, CapModel c
 std::vector<ArmMeshDistance> distance_batch(const std::vector<Arm>& arms, CapModel caps,
                                             const ExactObject& object, const QueryOptions& options,
                                             unsigned threads) {
-  validate_all(arms, caps);
+  validate_arms(arms, caps);
   std::vector<ArmMeshDistance> out(arms.size());
   parallel_blocks(arms.size(), threads, [&](std::size_t k) { out[k] = distance(arms[k], caps, object, options); });
   return out;
