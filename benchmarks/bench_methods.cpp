@@ -5,8 +5,8 @@
 //   Headline/teapot                            every method and variant on Table IV's set, in ONE
 //                                              process, interleaved (order shuffled per configuration)
 //   Tessellate/<N>                             the arm mesh made new vs moved in place
-//   Sweep/<scene>/<method>                     resolution sweeps: time and accuracy per N or K
-//   SweepRound/<scene>/<method>                the same for exact and capsules against round caps
+//   Sweep/<scene>/<method>                     resolution sweeps: time and accuracy per N, K or voxel R
+//   SweepRound/<scene>/<method>                the same for exact, capsules and octrees against round caps
 //   Object/<object>/exact                      object-resolution sweep of the exact method
 // Every iteration is single-shot: set_configuration (kinematics, or tessellation + hierarchy build
 // or refit) and the FIRST query after it; the reported (manual) time is that single-shot time.
@@ -517,6 +517,8 @@ std::vector<Point> all_points(const Profile& p) {
       for (const char* v : {"", ":refit"}) sweep.push_back(family + ":" + std::to_string(n) + v);
   for (int n : p.triangles) sweep.push_back("cgal-points:" + std::to_string(n));
   for (int k : p.capsules) sweep.push_back("fcl-capsules:" + std::to_string(k));
+  // The planners' representation (an occupancy octree against capsules), by voxel edge.
+  for (int r : p.voxels_mm) sweep.push_back("fcl-octree:" + std::to_string(r) + ":16");
   const auto sweep_n = static_cast<std::int64_t>(p.sweep_random + p.sweep_near);
   for (const std::string& sc : p.sweep_scenes)
     for (const std::string& spec : sweep)
@@ -526,6 +528,7 @@ std::vector<Point> all_points(const Profile& p) {
   // equal-accuracy comparison with exact is made there too.
   std::vector<std::string> round = {"exact"};
   for (int k : p.capsules) round.push_back("fcl-capsules:" + std::to_string(k));
+  for (int r : p.voxels_mm) round.push_back("fcl-octree:" + std::to_string(r) + ":16");
   for (const std::string& sc : p.sweep_scenes)
     for (const std::string& spec : round)
       points.push_back({"SweepRound/" + sc + "/" + spec,

@@ -40,6 +40,7 @@ Profile profile_by_name(const std::string& name) {
     p.sweep_near = 4;
     p.triangles = {250, 500};
     p.capsules = {2, 4};
+    p.voxels_mm = {20};
     p.headline_triangles = {500};
     p.sweep_scenes = {"teapot"};
     p.paper_methods = {"exact", "paper", "ode-opcode:2000", "ode-opcode:2000:refit", "fcl-mesh:2000", "fcl-mesh:8000",
@@ -55,6 +56,7 @@ Profile profile_by_name(const std::string& name) {
     p.sweep_near = 50;
     p.triangles = {250, 500, 1000, 2000, 4000, 8000};
     p.capsules = {2, 4, 8, 16, 32, 64};
+    p.voxels_mm = {40, 20, 10, 5};
     p.headline_triangles = {2000, 8000};
     p.sweep_scenes = {"teapot"};
     p.sphere_triangles = {100, 316, 1000, 3162, 10000, 31623, 100000};
@@ -68,6 +70,7 @@ Profile profile_by_name(const std::string& name) {
     p.sweep_near = 200;
     p.triangles = {250, 500, 1000, 2000, 4000, 8000, 16000, 32000};
     p.capsules = {2, 4, 8, 16, 32, 64};
+    p.voxels_mm = {40, 20, 10, 5, 2};
     p.headline_triangles = {2000, 8000};
     p.sweep_scenes = {"teapot", "bunny"};
     p.sphere_triangles = {100, 316, 1000, 3162, 10000, 31623, 100000};

@@ -26,6 +26,7 @@ struct Profile {
   double near_band = 0.05;          // relative to the smallest section radius
   std::vector<int> triangles;       // N per section for the mesh / point methods
   std::vector<int> capsules;        // K per section
+  std::vector<int> voxels_mm;       // voxel edge R (mm) of fcl-octree:R:16
   std::vector<int> headline_triangles;  // N of the interleaved headline comparison
   std::vector<std::string> sweep_scenes;
   std::vector<std::string> paper_methods;  // methods in Tables I-IV

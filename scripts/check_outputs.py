@@ -78,7 +78,7 @@ def main():
         if not ex:
             problems.append("accuracy_vs_resolution: no exact row")
         fams = {r["family"] for r in data["accuracy_vs_resolution"]}
-        for fam in ("fcl-mesh", "bullet-gimpact", "ode-opcode", "cgal-points", "fcl-capsules", "exact"):
+        for fam in ("fcl-mesh", "bullet-gimpact", "ode-opcode", "cgal-points", "fcl-capsules", "fcl-octree", "exact"):
             if fam not in fams:
                 problems.append("accuracy_vs_resolution: no %s rows" % fam)
     if "headline_ratios" in data:

@@ -24,6 +24,7 @@ import results  # noqa: E402
 FAMILY_STYLE = {
     "fcl-mesh": ("tab:blue", "o"), "bullet-gimpact": ("tab:orange", "s"), "ode-opcode": ("tab:green", "^"),
     "cgal-points": ("tab:purple", "D"), "fcl-capsules": ("tab:brown", "v"), "exact": ("black", "*"),
+    "fcl-octree": ("tab:olive", "h"),
     "paper": ("tab:red", "P"), "exact-nobvh": ("tab:gray", "X"),
 }
 SECTION_COLOURS = ["#1f77b4", "#2ca02c", "#ff7f0e"]
@@ -51,13 +52,14 @@ def plot_resolution(acc_all, plots):
     acc = acc_all[acc_all.caps == "flat"]
     rnd = acc_all[acc_all.caps == "round"]
     scenes = sorted(acc.scene.unique())
-    fig, axes = plt.subplots(len(scenes), 2, figsize=(12, 4.4 * len(scenes)), squeeze=False)
+    fig, axes = plt.subplots(len(scenes), 3, figsize=(18, 4.4 * len(scenes)), squeeze=False)
     for r, scene in enumerate(scenes):
         a = acc[acc.scene == scene]
         ex = a[a.family == "exact"].iloc[0]
         for col, fams, xlabel in ((0, ["fcl-mesh", "bullet-gimpact", "ode-opcode", "cgal-points"],
                                    "N (triangles or points per section)"),
-                                  (1, ["fcl-capsules"], "K (capsules per section)")):
+                                  (1, ["fcl-capsules"], "K (capsules per section)"),
+                                  (2, ["fcl-octree"], "R (voxel edge, mm; finer to the right), 16 capsules per section")):
             ax = axes[r][col]
             for fam in fams:
                 d = a[a.family == fam].sort_values("resolution")
@@ -70,6 +72,8 @@ def plot_resolution(acc_all, plots):
                 ax.plot(d.resolution, d.query_only_ms, color=colour, ls="--", lw=1, label=fam + " first query only")
             ax.axhline(ex.single_shot_ms, color="black", lw=1.5, label="exact single-shot (%.3g ms)" % ex.single_shot_ms)
             ax.set_xscale("log", base=2)
+            if col == 2:
+                ax.invert_xaxis()
             ax.set_yscale("log")
             ax.set_xlabel(xlabel)
             ax.set_ylabel("time per configuration (ms), median [p25, p75]")
@@ -78,9 +82,26 @@ def plot_resolution(acc_all, plots):
             ax.legend(fontsize=7)
     save(fig, plots, "time_vs_resolution")
 
-    fig, axes = plt.subplots(len(scenes), 2, figsize=(12, 4.4 * len(scenes)), squeeze=False)
+    fig, axes = plt.subplots(len(scenes), 3, figsize=(18, 4.4 * len(scenes)), squeeze=False)
     for r, scene in enumerate(scenes):
         a = acc[acc.scene == scene]
+        ax = axes[r][2]
+        for solid, frame, ls in (("flat", a, "-"), ("round", rnd[rnd.scene == scene], ":")):
+            d = frame[frame.family == "fcl-octree"].sort_values("resolution")
+            if d.empty:
+                continue
+            ax.plot(d.resolution, 100.0 * (d.false_positives + d.false_negatives) / d.configs, color="tab:olive",
+                    marker="h", ls=ls, label="misclassified (%%) vs %s-cap solid" % solid)
+            dm = d[d.dist_err_max_mm.notna()]
+            ax.plot(dm.resolution, dm.dist_err_max_mm, color="tab:gray", marker="h", ls=ls,
+                    label="max distance error (mm) vs %s-cap solid" % solid)
+        ax.set_xscale("log", base=2)
+        ax.set_yscale("symlog", linthresh=0.1)
+        ax.invert_xaxis()
+        ax.set_xlabel("R (voxel edge, mm; finer to the right), 16 capsules per section")
+        ax.set_title("%s: fcl-octree error vs voxel size" % scene)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
         ax = axes[r][0]
         for fam in ["fcl-mesh", "bullet-gimpact", "ode-opcode", "cgal-points", "fcl-capsules"]:
             d = a[a.family == fam].sort_values("resolution")
@@ -125,7 +146,8 @@ def plot_resolution(acc_all, plots):
     for r, scene in enumerate(scenes):
         a = acc[acc.scene == scene]
         ax = axes[0][r]
-        for fam in ["fcl-mesh", "bullet-gimpact", "ode-opcode", "cgal-points", "fcl-capsules", "paper", "exact"]:
+        for fam in ["fcl-mesh", "bullet-gimpact", "ode-opcode", "cgal-points", "fcl-capsules", "fcl-octree", "paper",
+                    "exact"]:
             d = a[a.family == fam].sort_values("resolution")
             if d.empty:
                 continue
@@ -140,7 +162,7 @@ def plot_resolution(acc_all, plots):
         ax.set_xscale("log")
         ax.set_xlabel("single-shot time per configuration (ms, median)")
         ax.set_ylabel("misclassified configurations (%)")
-        ax.set_title("%s: accuracy vs time (labels: N or K)" % scene)
+        ax.set_title("%s: accuracy vs time (labels: N, K, or R mm for fcl-octree)" % scene)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     save(fig, plots, "accuracy_time_tradeoff")

@@ -114,7 +114,8 @@ def main():
                          "bullet-gimpact": "Bullet GImpact mesh, %%s triangles/section, %s" % mode,
                          "ode-opcode": "ODE OPCODE trimesh, %%s triangles/section, %s" % mode,
                          "cgal-points": "CGAL Kd-tree of %s points/section",
-                         "fcl-capsules": "FCL capsule chain, %s capsules/section"}.get(fam, "%s") % resolution_of(m))
+                         "fcl-capsules": "FCL capsule chain, %s capsules/section",
+                         "fcl-octree": "FCL octree of %s mm voxels, 16-capsule chain"}.get(fam, "%s") % resolution_of(m))
         pm = bench.PAPER_MODEL_FOR.get(m)
         paper_space, paper_build = bench.PAPER_TABLE1[pm] if pm else (None, None)
         rebuild = ("no (kinematics only)" if fam in ("exact", "exact-nobvh", "paper") else
@@ -190,7 +191,8 @@ def main():
                         meta({"reference": "certified CGAL oracle (groundtruth/): verdicts and separation brackets; "
                                            "unresolved configurations excluded",
                               "oracle_unresolved": unresolved}),
-                        "Accuracy and time vs resolution (N triangles or points per section, K capsules per section) on "
+                        "Accuracy and time vs resolution (N triangles or points per section, K capsules per section, "
+                        "fcl-octree: R = voxel edge in mm, against 16 capsules per section) on "
                         "the same configurations for every method (caps: the exact solid's end caps the reference uses; "
                         "flat is the paper's solid, round = swept sphere, which capsule chains model): random ones plus near-contact ones (certified "
                         "clearance within 5%% of the smallest tube radius of contact). Reference: the certified CGAL "

@@ -19,7 +19,7 @@ Usage:
                --configs CONFIGS.csv [--method NAME] [--caps flat|round] [--out OUT.csv]
       Check every configuration of CONFIGS.csv (header kappa1,s1,phi1,kappa2,...) against the mesh.
       Writes config,collision,distance,seconds (to OUT.csv, or stdout). Methods: exact (default),
-      exact-nobvh, paper, fcl-mesh:N, fcl-capsules:K, bullet-gimpact:N, ode-opcode:N, cgal-points:N.
+      exact-nobvh, paper, fcl-mesh:N, fcl-capsules:K, fcl-octree:R[:K], bullet-gimpact:N, ode-opcode:N, cgal-points:N.
   cdecom check-motion --arm ARM.json --mesh MESHFILE [--scale S] [--translate X,Y,Z] [--rotate-rpy R,P,Y]
                       --from FROM.csv --to TO.csv [--method certified|discrete:R[:METHOD]]
                       [--caps flat|round] [--out OUT.csv]

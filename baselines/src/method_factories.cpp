@@ -7,6 +7,7 @@
 #include "cdecom/error.h"
 #include "fcl_capsules_method.h"
 #include "fcl_mesh_method.h"
+#include "fcl_octree_method.h"
 #include "bullet_gimpact_method.h"
 #include "ode_opcode_method.h"
 #include "cgal_points_method.h"
@@ -15,12 +16,12 @@ namespace cdecom {
 
 // Baseline families add their factory here (one line each) as they land.
 std::vector<MethodFactory> method_factories() {
-  return {make_fcl_mesh_method, make_fcl_capsules_method, make_bullet_gimpact_method, make_ode_opcode_method,
+  return {make_fcl_mesh_method, make_fcl_capsules_method, make_fcl_octree_method, make_bullet_gimpact_method, make_ode_opcode_method,
           make_cgal_points_method};
 }
 
 std::vector<std::string> baseline_method_names() {
-  return {"fcl-mesh:N[:aabb|obbrss|rss|kios][:rebuild|refit]", "fcl-capsules:K", "bullet-gimpact:N[:rebuild|refit]",
+  return {"fcl-mesh:N[:aabb|obbrss|rss|kios][:rebuild|refit]", "fcl-capsules:K", "fcl-octree:R[:K]", "bullet-gimpact:N[:rebuild|refit]",
           "ode-opcode:N[:rebuild|refit]", "cgal-points:N"};
 }
 

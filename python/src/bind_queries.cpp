@@ -351,7 +351,7 @@ gives a bool / a Distance; m give a bool array / a DistanceBatch, computed over 
 
   py::class_<MethodObject>(m, "Method", R"doc(
 Any method of cdecom's one interface (exact, paper, fcl-mesh:N, bullet-gimpact:N, ode-opcode:N,
-cgal-points:N, fcl-capsules:K, with :refit and FCL's bounding volumes), made by make_method.
+cgal-points:N, fcl-capsules:K, fcl-octree:R[:K], with :refit and FCL's bounding volumes), made by make_method.
 
 prepare(scene_or_mesh, arm=None) once per object (returns the method); then collide(q) -> bool
 and distance(q) -> float, or None where the method has no distance. For (m, 3n) arrays: a bool

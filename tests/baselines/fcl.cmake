@@ -1,2 +1,3 @@
-# The FCL baselines (fcl-mesh:N, fcl-capsules:K) against the exact method.
+# The FCL baselines (fcl-mesh:N, fcl-capsules:K, fcl-octree:R:K) against the exact method.
 cdecom_add_test(test_fcl_methods SOURCES test_fcl_methods.cpp LIBS cdecom::methods)
+cdecom_add_test(test_fcl_octree SOURCES test_fcl_octree.cpp LIBS cdecom::methods)

@@ -23,6 +23,7 @@ struct Baseline {
   const char* spec;    // a usable resolution
   const char* too_small;
   bool has_distance;
+  bool surfaces_only = true;  // false: a closed object's interior counts (voxels fill it)
 };
 
 const Baseline kBaselines[] = {
@@ -31,6 +32,7 @@ const Baseline kBaselines[] = {
     {"bullet-gimpact", "bullet-gimpact:2000", "bullet-gimpact:10", false},
     {"ode-opcode", "ode-opcode:2000", "ode-opcode:10", false},
     {"cgal-points", "cgal-points:2000", "cgal-points:3", true},
+    {"fcl-octree", "fcl-octree:10:8", "fcl-octree:0", true, false},
 };
 
 class EveryBaseline : public ::testing::TestWithParam<Baseline> {};
@@ -74,8 +76,9 @@ TEST_P(EveryBaseline, AgreesWithExactOnClearCases) {
   }
 }
 
-// A known effect to show, not hide: these methods see surfaces only.
-TEST_P(EveryBaseline, MissesAnArmWhollyInsideAClosedObject) {
+// A known effect to show, not hide: these methods see surfaces only (the octree's voxels fill a
+// closed object, so it sees the arm inside).
+TEST_P(EveryBaseline, MissesAnArmWhollyInsideAClosedObjectUnlessItFillsIt) {
   const TriangleMesh big = make_box(Vec3(-2, -2, -2), Vec3(2, 2, 2));
   auto m = make_method(GetParam().spec, CapModel::flat);
   auto exact = make_method("exact", CapModel::flat);
@@ -84,9 +87,13 @@ TEST_P(EveryBaseline, MissesAnArmWhollyInsideAClosedObject) {
     x->set_configuration(octarm());
   }
   EXPECT_TRUE(exact->collide());
-  EXPECT_FALSE(m->collide());
+  EXPECT_EQ(m->collide(), !GetParam().surfaces_only);
   if (m->distance()) {
-    EXPECT_GT(*m->distance(), 1.0);
+    if (GetParam().surfaces_only) {
+      EXPECT_GT(*m->distance(), 1.0);
+    } else {
+      EXPECT_EQ(*m->distance(), 0.0);
+    }
   }
 }
 

@@ -10,7 +10,7 @@ from conftest import DATASETS, cli_check, cli_error
 METHODS = [
     "exact", "exact-nobvh", "paper",
     "fcl-mesh:2000", "fcl-mesh:2000:refit", "fcl-mesh:2000:aabb", "fcl-mesh:2000:rss", "fcl-mesh:2000:kios",
-    "fcl-mesh:2000:aabb:refit", "fcl-capsules:8",
+    "fcl-mesh:2000:aabb:refit", "fcl-capsules:8", "fcl-octree:10:8",
     "bullet-gimpact:2000", "bullet-gimpact:2000:refit",
     "ode-opcode:2000", "ode-opcode:2000:refit",
     "cgal-points:2000",
