@@ -3,3 +3,4 @@
 cdecom_add_test(test_point_distances SOURCES test_point_distances.cpp LIBS cdecom::core)
 cdecom_add_test(test_bernstein SOURCES test_bernstein.cpp LIBS cdecom::core)
 cdecom_add_test(test_subarc_triangle SOURCES test_subarc_triangle.cpp LIBS cdecom::core)
+cdecom_add_test(test_subarc_subarc SOURCES test_subarc_subarc.cpp LIBS cdecom::core)

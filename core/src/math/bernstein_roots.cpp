@@ -165,7 +165,8 @@ double bernstein_eval(const double* coeff, int degree, double t) {
     case 1: return eval<1>(coeff, t);
     case 2: return eval<2>(coeff, t);
     case 3: return eval<3>(coeff, t);
-    default: return eval<4>(coeff, t);
+    case 4: return eval<4>(coeff, t);
+    default: return eval<12>(coeff, t);
   }
 }
 
@@ -176,7 +177,8 @@ void bernstein_roots(const double* coeff, const double* magnitude, int degree, B
     case 1: roots_of_degree<1>(coeff, magnitude, out); break;
     case 2: roots_of_degree<2>(coeff, magnitude, out); break;
     case 3: roots_of_degree<3>(coeff, magnitude, out); break;
-    default: roots_of_degree<4>(coeff, magnitude, out); break;
+    case 4: roots_of_degree<4>(coeff, magnitude, out); break;
+    default: roots_of_degree<12>(coeff, magnitude, out); break;
   }
 }
 

@@ -1,0 +1,187 @@
+// Exact sub-arc–sub-arc backbone distance (motion-and-planning.md §4). Why the candidates suffice:
+// a closest pair with both points interior has B's point at the nearest point of B's full circle
+// to A(λ) (a point off B's axis has one local minimum on the circle; a point on the axis is
+// equidistant from all of B, so B's end points attain it), hence λ is a critical point of the
+// distance to B's circle; every other closest pair has an end point, found by point–sub-arc.
+//
+// Critical points, centre-free: in B's start frame (x outward, y binormal, z tangent) a point
+// (a, b, c) has signed radial offset ρ = E/(1 + D), E = 2a + κ(a² + c²), D² = 1 + κE, and squared
+// distance b² + ρ² to the circle. d/dλ = 0 ⇔ D·b·b' + ρ·S = 0 with S = a' + κ(a a' + c c'); times
+// (1 + D), isolating D, squaring and dividing by E gives
+//   G = κ(1 + κE)(b b')² + 2(1 + κE) b b' S + E S² = 0,
+// whose roots contain all critical points (E = 0 too). With A(λ) = N(λ)/W(λ) and A' ∝ T(λ)/W²
+// (T the quadratic hodograph numerator), G·W⁸ = Q·P·(κP + 2S̃) + Ẽ·S̃², degree 12, where
+// P = β·T_y, S̃ = T_x·W + κ(α T_x + γ T_z), Ẽ = 2αW + κ(α² + γ²), Q = W² + κẼ.
+#include "cdecom/distance/subarc_subarc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cdecom/distance/point_subarc.h"
+#include "cdecom/kinematics/stable_functions.h"
+#include "cdecom/math/bernstein_roots.h"
+
+namespace cdecom {
+namespace {
+
+constexpr double kU = 0x1p-53;
+
+constexpr double binom(int n, int k) {
+  double r = 1;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+// A Bernstein polynomial of degree ≤ 12 with a running bound on the absolute rounding error of
+// each coefficient (first-order forward analysis). Products of |terms| would overstate the error
+// by many orders when the factors are themselves results of cancellation (near-coincident arcs:
+// E, S ~ 1e-9 from O(1) terms), and hide the roots in the ambiguity band.
+struct Poly {
+  int n = 0;
+  double c[13] = {};
+  double e[13] = {};
+};
+
+Poly mul(const Poly& p, const Poly& q) {
+  Poly r;
+  r.n = p.n + q.n;
+  double sum_abs[13] = {};
+  for (int i = 0; i <= p.n; ++i)
+    for (int j = 0; j <= q.n; ++j) {
+      const double f = binom(p.n, i) * binom(q.n, j) / binom(r.n, i + j);
+      const double t = f * p.c[i] * q.c[j];
+      r.c[i + j] += t;
+      sum_abs[i + j] += std::abs(t);
+      r.e[i + j] += f * (std::abs(p.c[i]) * q.e[j] + p.e[i] * std::abs(q.c[j]) + p.e[i] * q.e[j]);
+    }
+  // Rounding of f, of the two products and of the accumulation of ≤ 13 terms.
+  for (int k = 0; k <= r.n; ++k) r.e[k] = (1 + 4 * kU) * r.e[k] + (r.n + 8) * kU * sum_abs[k];
+  return r;
+}
+
+// s·p + t·q, both of the same degree; s and t exact.
+Poly lin(double s, const Poly& p, double t, const Poly& q) {
+  Poly r;
+  r.n = p.n;
+  for (int k = 0; k <= p.n; ++k) {
+    r.c[k] = s * p.c[k] + t * q.c[k];
+    r.e[k] = (1 + 2 * kU) * (std::abs(s) * p.e[k] + std::abs(t) * q.e[k]) +
+             2 * kU * (std::abs(s * p.c[k]) + std::abs(t * q.c[k]));
+  }
+  return r;
+}
+
+// Quadratic with coefficients wk·(axis·v_k); each dot product (of a difference) errs by ≤ 5u·Σ|terms|.
+Poly quad(double c0, double c1, double c2, double m0, double m1, double m2) {
+  Poly r;
+  r.n = 2;
+  r.c[0] = c0, r.c[1] = c1, r.c[2] = c2;
+  r.e[0] = 5 * kU * m0, r.e[1] = 5 * kU * m1, r.e[2] = 5 * kU * m2;
+  return r;
+}
+
+inline double abs_dot(const Vec3& a, const Vec3& b) {
+  return std::abs(a.x() * b.x()) + std::abs(a.y() * b.y()) + std::abs(a.z() * b.z());
+}
+
+inline Vec3 bezier_point(const SubArc& arc, double t) {
+  const double s = 1 - t;
+  const double b0 = s * s, b1 = 2 * arc.omega * t * s, b2 = t * t;
+  return (b0 * arc.B0 + b1 * arc.B1 + b2 * arc.B2) / (b0 + b1 + b2);
+}
+
+struct Best {
+  SubArcSubArcResult r;
+  Best() { r.distance = std::numeric_limits<double>::infinity(); }
+  void offer(double d, double sa, double sb, const Vec3& pa, const Vec3& pb) {
+    if (d < r.distance) r.distance = d, r.sigma_a = sa, r.sigma_b = sb, r.on_a = pa, r.on_b = pb;
+  }
+};
+
+}  // namespace
+
+double subarc_sigma_of_lambda(const SubArc& arc, double lambda) {
+  // λ = ½(1 + tan(x)/tan(y)) with x = κ(2σ − ℓ)/4, y = κℓ/4 (subarc_triangle.cpp), solved for σ
+  // with tanc/atanc so that κ = 0 gives σ = λℓ.
+  const double t = 2 * lambda - 1, y = 0.25 * arc.kappa * arc.len;
+  const double ty = y * tanc(y);
+  const double s = 0.5 * arc.len * (1 + t * tanc(y) * atanc(t * ty));
+  return std::clamp(s, 0.0, arc.len);
+}
+
+void subarc_circle_critical_poly(const SubArc& A, const SubArc& B, double coeff[13], double magnitude[13]) {
+  const Vec3 o = B.f0.translation();
+  const Vec3 X = B.f0.linear().col(0), Y = B.f0.linear().col(1), Z = B.f0.linear().col(2);
+  const double k = B.kappa, w = A.omega;
+  const Vec3 P[3] = {A.B0 - o, A.B1 - o, A.B2 - o};
+  const double wt[3] = {1, w, 1};
+  const Vec3 tau[3] = {w * (A.B1 - A.B0), 0.5 * (A.B2 - A.B0), w * (A.B2 - A.B1)};
+  const auto comp = [&](const Vec3& axis, const Vec3* v, const double* wk) {
+    return quad(wk[0] * axis.dot(v[0]), wk[1] * axis.dot(v[1]), wk[2] * axis.dot(v[2]), wk[0] * abs_dot(axis, v[0]),
+                wk[1] * abs_dot(axis, v[1]), wk[2] * abs_dot(axis, v[2]));
+  };
+  const double one[3] = {1, 1, 1};
+  const Poly al = comp(X, P, wt), be = comp(Y, P, wt), ga = comp(Z, P, wt);
+  const Poly tx = comp(X, tau, one), ty = comp(Y, tau, one), tz = comp(Z, tau, one);
+  Poly W = quad(1, w, 1, 0, 0, 0);  // exact weights
+  const Poly Pp = mul(be, ty);                                                // b·b'
+  const Poly St = lin(1, mul(tx, W), k, lin(1, mul(al, tx), 1, mul(ga, tz)));  // S
+  const Poly Et = lin(2, mul(al, W), k, lin(1, mul(al, al), 1, mul(ga, ga)));  // E
+  const Poly Q = lin(1, mul(W, W), k, Et);                                     // 1 + κE
+  const Poly G = lin(1, mul(mul(Q, Pp), lin(k, Pp, 2, St)), 1, mul(Et, mul(St, St)));
+  // bernstein_roots treats |c| ≤ 32u·magnitude as sign-ambiguous: pass twice the error bound.
+  for (int i = 0; i <= 12; ++i) coeff[i] = G.c[i], magnitude[i] = 2 * G.e[i] / (32 * kU);
+}
+
+SubArcSubArcResult distance_subarc_subarc(const SubArc& A, const SubArc& B) {
+  Best best;
+  // End points against the other sub-arc (exact, §2).
+  {
+    const PointSubArcResult p0 = distance_point_subarc(A.B0, B), p2 = distance_point_subarc(A.B2, B);
+    best.offer(p0.distance, 0, p0.sigma, A.B0, p0.on_arc);
+    best.offer(p2.distance, A.len, p2.sigma, A.B2, p2.on_arc);
+    const PointSubArcResult q0 = distance_point_subarc(B.B0, A), q2 = distance_point_subarc(B.B2, A);
+    best.offer(q0.distance, q0.sigma, 0, q0.on_arc, B.B0);
+    best.offer(q2.distance, q2.sigma, B.len, q2.on_arc, B.B2);
+  }
+  if (best.r.distance == 0) return best.r;
+  // Each backbone lies in its chord sphere (bends ≤ π, §4.5): no interior pair can be closer.
+  const double ra = 0.5 * (A.B2 - A.B0).norm(), rb = 0.5 * (B.B2 - B.B0).norm();
+  const double dm = (0.5 * (A.B0 + A.B2) - 0.5 * (B.B0 + B.B2)).norm();
+  if (dm - ra - rb >= best.r.distance) return best.r;
+
+  double c[13], m[13];
+  subarc_circle_critical_poly(A, B, c, m);
+  // A noise zone of a near-double root (near-coincident arcs) can emit more than
+  // kBernsteinMaxRoots candidates; then the rest of [0, 1] beyond the last one is isolated again,
+  // restricted by de Casteljau (error bounds carried the same way, plus the split's rounding).
+  double lo = 0;
+  for (int round = 0; round < 64; ++round) {
+    BernsteinRoots roots;
+    bernstein_roots(c, m, 12, roots);
+    for (int i = 0; i < roots.count; ++i) {
+      const double lam = lo + (1 - lo) * roots.root[i];
+      const Vec3 x = bezier_point(A, lam);
+      const PointSubArcResult p = distance_point_subarc(x, B);
+      if (p.distance < best.r.distance) best.offer(p.distance, subarc_sigma_of_lambda(A, lam), p.sigma, x, p.on_arc);
+    }
+    if (!roots.truncated) return best.r;
+    const double t = roots.root[roots.count - 1];
+    if (!(t < 1)) return best.r;
+    // In-place de Casteljau at t leaves the right part's coefficients in c (c[j] = b^{12−j}_j).
+    double cmax = 0;
+    for (int k = 0; k <= 12; ++k) cmax = std::max(cmax, std::abs(c[k]));
+    for (int r = 1; r <= 12; ++r)
+      for (int k = 0; k <= 12 - r; ++k) {
+        c[k] = (1 - t) * c[k] + t * c[k + 1];
+        m[k] = (1 - t) * m[k] + t * m[k + 1];
+      }
+    for (int k = 0; k <= 12; ++k) m[k] += 24 * kU * cmax / (32 * kU);
+    lo = lo + (1 - lo) * t;
+  }
+  best.r.truncated = true;
+  return best.r;
+}
+
+}  // namespace cdecom
