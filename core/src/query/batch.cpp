@@ -1,4 +1,4 @@
-// Deterministic static partition over std::thread (the core may not use TBB).
+// Deterministic static partition over std::thread (parallel_blocks.h).
 #include "cdecom/query/batch.h"
 
 #include <algorithm>
@@ -7,38 +7,10 @@
 #include <thread>
 
 #include "cdecom/error.h"
+#include "parallel_blocks.h"
 
 namespace cdecom {
-namespace {
-
-// Runs body(k) for k in [0, n) on contiguous blocks; rethrows the first block's exception.
-template <class Body>
-void parallel_blocks(std::size_t n, unsigned threads, Body body) {
-  unsigned t = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-  t = static_cast<unsigned>(std::min<std::size_t>(t, std::max<std::size_t>(n, 1)));
-  if (t <= 1) {
-    for (std::size_t k = 0; k < n; ++k) body(k);
-    return;
-  }
-  const std::size_t block = (n + t - 1) / t;
-  std::vector<std::exception_ptr> errors(t);
-  std::vector<std::thread> pool;
-  pool.reserve(t);
-  for (unsigned i = 0; i < t; ++i)
-    pool.emplace_back([&, i] {
-      try {
-        const std::size_t lo = i * block, hi = std::min(n, lo + block);
-        for (std::size_t k = lo; k < hi; ++k) body(k);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    });
-  for (auto& th : pool) th.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
-}  // namespace
+using detail::parallel_blocks;
 
 std::vector<std::uint8_t> collide_batch(const std::vector<Arm>& arms, CapModel caps, const ExactObject& object,
                                         const QueryOptions& options, unsigned threads) {

@@ -1,0 +1,196 @@
+// Whole-arm self-collision (motion-and-planning.md §4): the counted pieces of each section pair per
+// the rule in self_collision.h, sub-arc pairs culled by their chord spheres (§4.5 of
+// exact-algorithm.md), the rest by the exact sub-arc–sub-arc kernel.
+#include "cdecom/query/self_collision.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cdecom/bvh/arm_bounds.h"
+#include "cdecom/distance/subarc_subarc.h"
+#include "cdecom/error.h"
+#include "cdecom/kinematics/forward.h"
+#include "parallel_blocks.h"
+
+namespace cdecom {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.141592653589793238462643383279502884;
+
+struct Range {
+  double lo, hi;  // arc length from the section start
+};
+
+// Counted piece pairs of sections i < j (at most two), per the rule.
+int counted_pieces(const PreparedArm& arm, int i, int j, Range ra[2], Range rb[2]) {
+  const auto& si = arm.sections[i];
+  const auto& sj = arm.sections[j];
+  const SubArc& ai = arm.arcs[si.first_arc];
+  const SubArc& aj = arm.arcs[sj.first_arc];
+  const double len_i = ai.len * ai.count, len_j = aj.len * aj.count;
+  if (j >= i + 2) {
+    ra[0] = {0, len_i}, rb[0] = {0, len_j};
+    return 1;
+  }
+  double near_i, near_j;  // exempt lengths next to the joint on each side
+  if (arm.caps == CapModel::round) {
+    near_i = near_j = joint_exclusion_length(si.w, sj.w);
+  } else {
+    const double ki = std::abs(ai.kappa), kj = std::abs(aj.kappa);
+    near_i = ki * len_i <= kPi ? len_i : kPi / ki;
+    near_j = kj * len_j <= kPi ? len_j : kPi / kj;
+  }
+  near_i = std::min(near_i, len_i), near_j = std::min(near_j, len_j);
+  int n = 0;
+  if (near_i < len_i) ra[n] = {0, len_i - near_i}, rb[n] = {0, len_j}, ++n;                // far part of i
+  if (near_j < len_j) ra[n] = {len_i - near_i, len_i}, rb[n] = {near_j, len_j}, ++n;      // near i, far j
+  return n;
+}
+
+// A sub-arc of section `s` restricted to [lo, hi] (section arc length), with its chord sphere.
+struct Piece {
+  SubArc arc;
+  Sphere sphere;
+  double sigma0 = 0;  // section arc length of the piece start
+  bool valid = false;
+};
+
+Piece restrict_arc(const PreparedArm& arm, int a, const Range& r) {
+  Piece p;
+  const SubArc& arc = arm.arcs[a];
+  const double s0 = arc.index * arc.len, s1 = s0 + arc.len;
+  const double lo = std::max(s0, r.lo), hi = std::min(s1, r.hi);
+  if (!(hi > lo)) return p;
+  p.valid = true;
+  if (lo == s0 && hi == s1) {
+    p.arc = arc, p.sphere = arm.arc_spheres[a], p.sigma0 = s0;
+    return p;
+  }
+  p.arc = make_subarc(arc.f0 * arc_transform(arc.kappa, lo - s0), arc.kappa, hi - lo, 0);
+  p.arc.w = arc.w, p.arc.section = arc.section, p.arc.index = arc.index, p.arc.count = arc.count;
+  p.sphere = subarc_sphere(p.arc);
+  p.sigma0 = lo;
+  return p;
+}
+
+struct Found {
+  double d = kInf;  // tube distance (backbone − w_i − w_j), may be negative
+  int sa = -1, sb = -1;
+  Vec3 pa = Vec3::Zero(), pb = Vec3::Zero();
+  Vec3 ta = Vec3::Zero(), tb = Vec3::Zero();  // backbone tangents there (flat-cap exactness)
+};
+
+// Searches every counted sub-arc pair. stop_below: return as soon as a tube distance ≤ it is
+// found; prune_above: skip pairs whose lower bound exceeds it (or the best so far).
+// only_a ≥ 0: only the pair (only_a, only_b).
+Found search(const PreparedArm& arm, double stop_below, double prune_above, int only_a = -1, int only_b = -1) {
+  Found best;
+  const int ns = static_cast<int>(arm.sections.size());
+  for (int i = 0; i < ns; ++i)
+    for (int j = i + 1; j < ns; ++j) {
+      if (only_a >= 0 && (i != only_a || j != only_b)) continue;
+      Range ra[2], rb[2];
+      const int np = counted_pieces(arm, i, j, ra, rb);
+      const auto& si = arm.sections[i];
+      const auto& sj = arm.sections[j];
+      const double W = si.w + sj.w;
+      // Section-level cull: the exact backbone boxes inflated by the radii (§4.5).
+      if (si.backbone_box.exteriorDistance(sj.backbone_box) - W > std::min(best.d, prune_above)) continue;
+      for (int p = 0; p < np; ++p)
+        for (int a = si.first_arc; a < si.first_arc + si.arc_count; ++a) {
+          const Piece A = restrict_arc(arm, a, ra[p]);
+          if (!A.valid) continue;
+          for (int b = sj.first_arc; b < sj.first_arc + sj.arc_count; ++b) {
+            const double bound = std::min(best.d, prune_above);
+            const Sphere& sb0 = arm.arc_spheres[b];
+            if ((A.sphere.centre - sb0.centre).norm() - A.sphere.radius - sb0.radius - W > bound) continue;
+            const Piece B = restrict_arc(arm, b, rb[p]);
+            if (!B.valid) continue;
+            if ((A.sphere.centre - B.sphere.centre).norm() - A.sphere.radius - B.sphere.radius - W > bound) continue;
+            const SubArcSubArcResult r = distance_subarc_subarc(A.arc, B.arc);
+            const double d = r.distance - W;
+            if (d < best.d) {
+              best.d = d, best.sa = i, best.sb = j, best.pa = r.on_a, best.pb = r.on_b;
+              best.ta = backbone_tangent(A.arc.f0, A.arc.kappa, r.sigma_a);
+              best.tb = backbone_tangent(B.arc.f0, B.arc.kappa, r.sigma_b);
+              if (d <= stop_below) return best;
+            }
+          }
+        }
+    }
+  return best;
+}
+
+}  // namespace
+
+double joint_exclusion_length(double w_i, double w_next) { return 2 * (w_i + w_next); }
+
+double self_contact_tolerance(const PreparedArm& arm) { return 1e-12 * arm.scale; }
+
+bool self_collide(const PreparedArm& arm) {
+  const double eps = self_contact_tolerance(arm);
+  return search(arm, eps, eps).d <= eps;
+}
+
+SelfDistance self_distance(const PreparedArm& arm) { return self_distance_pair(arm, -1, -1); }
+
+SelfDistance self_distance_pair(const PreparedArm& arm, int a, int b) {
+  const int ns = static_cast<int>(arm.sections.size());
+  if (a >= 0 && !(a < b && b < ns)) throw InputError("self_distance_pair: need 0 <= a < b < sections");
+  const double eps = self_contact_tolerance(arm);
+  const Found f = search(arm, -kInf, kInf, a, b);
+  SelfDistance r;
+  if (f.sa < 0) {
+    r.distance = kInf;
+    return r;
+  }
+  r.section_a = f.sa, r.section_b = f.sb;
+  const double wa = arm.sections[f.sa].w, wb = arm.sections[f.sb].w;
+  const Vec3 diff = f.pb - f.pa;
+  const double dn = diff.norm();
+  const Vec3 u = dn > 0 ? Vec3(diff / dn) : Vec3::Zero();
+  r.collision = f.d <= eps;
+  // Flat caps: exact when the common normal is perpendicular to both tangents (then the discs at
+  // both points hold the tube-surface points), or when the backbones themselves meet.
+  constexpr double kPerp = 1e-9;  // a residual cosine c misstates the distance by ≤ w·c²
+  r.exact = arm.caps == CapModel::round || dn == 0 ||
+            (std::abs(u.dot(f.ta)) <= kPerp && std::abs(u.dot(f.tb)) <= kPerp);
+  if (r.collision) {
+    // A point within w_a of the one backbone point and within w_b of the other.
+    const Vec3 common = f.pa + (dn * wa / (wa + wb)) * u;
+    r.distance = 0, r.on_a = r.on_b = common;
+  } else {
+    r.distance = f.d, r.on_a = f.pa + wa * u, r.on_b = f.pb - wb * u;
+  }
+  return r;
+}
+
+bool self_collide(const Arm& arm, CapModel caps) {
+  thread_local PreparedArm prepared;
+  prepare_arm(arm, caps, prepared);
+  return self_collide(prepared);
+}
+
+SelfDistance self_distance(const Arm& arm, CapModel caps) {
+  thread_local PreparedArm prepared;
+  prepare_arm(arm, caps, prepared);
+  return self_distance(prepared);
+}
+
+std::vector<std::uint8_t> self_collide_batch(const std::vector<Arm>& arms, CapModel caps, unsigned threads) {
+  validate_arms(arms, caps);
+  std::vector<std::uint8_t> out(arms.size(), 0);
+  detail::parallel_blocks(arms.size(), threads, [&](std::size_t k) { out[k] = self_collide(arms[k], caps); });
+  return out;
+}
+
+std::vector<SelfDistance> self_distance_batch(const std::vector<Arm>& arms, CapModel caps, unsigned threads) {
+  validate_arms(arms, caps);
+  std::vector<SelfDistance> out(arms.size());
+  detail::parallel_blocks(arms.size(), threads, [&](std::size_t k) { out[k] = self_distance(arms[k], caps); });
+  return out;
+}
+
+}  // namespace cdecom
