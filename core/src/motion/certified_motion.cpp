@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cdecom/motion/motion_bound.h"
+#include "cdecom/query/self_collision.h"
 
 namespace cdecom {
 
@@ -32,25 +33,38 @@ MotionCheckResult check_motion(const Arm& q0, const Arm& q1, CapModel caps, cons
   PreparedArm prepared;
   Arm q, qa, qb;
   double least = std::numeric_limits<double>::infinity(), least_tau = 0;
+  struct Clearance {
+    bool collision;
+    double distance;
+    bool self;
+  };
   auto clearance = [&](double tau) {
     interpolate(q0, q1, tau, q);
     prepare_arm(q, caps, prepared);
     ++result.queries;
     const ArmMeshDistance d = distance(prepared, object, options.query);
-    if (d.distance < least) least = d.distance, least_tau = tau;
-    return d;
+    Clearance c{d.collision, d.distance, false};
+    if (options.self_collision && !c.collision) {
+      // Half the self gap: it may shrink at twice the rate M bounds (header comment).
+      const SelfDistance s = self_distance(prepared);
+      if (s.collision || 0.5 * s.distance < c.distance) c = {s.collision, 0.5 * s.distance, true};
+    }
+    if (c.distance < least) least = c.distance, least_tau = tau;
+    return c;
   };
+  Clearance last{false, 0, false};
   auto finish = [&](bool collision, double tau) {
     result.collision = collision;
+    result.self = collision && last.collision && last.self;
     result.witness_tau = collision ? tau : -1;
     if (collision) result.clearance_bound = 0;
     result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
   };
 
-  const ArmMeshDistance d0 = clearance(0.0);
+  const Clearance d0 = last = clearance(0.0);
   if (d0.collision) return finish(true, 0.0);
-  const ArmMeshDistance d1 = clearance(1.0);
+  const Clearance d1 = last = clearance(1.0);
   if (d1.collision) return finish(true, 1.0);
 
   result.clearance_bound = std::numeric_limits<double>::infinity();
@@ -71,7 +85,7 @@ MotionCheckResult check_motion(const Arm& q0, const Arm& q1, CapModel caps, cons
       result.exhausted = true;
       return finish(true, least_tau);
     }
-    const ArmMeshDistance dm = clearance(m);
+    const Clearance dm = last = clearance(m);
     if (dm.collision) return finish(true, m);
     stack.push_back({m, dm.distance, I.b, I.db});  // right half after the left one
     stack.push_back({I.a, I.da, m, dm.distance});

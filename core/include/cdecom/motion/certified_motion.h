@@ -13,15 +13,22 @@ namespace cdecom {
 struct MotionCheckOptions {
   QueryOptions query;                // passed to every distance query (traversal, containment)
   std::size_t max_queries = 200000;  // budget of distance queries; see MotionCheckResult::exhausted
+  // Also decide self-collision (query/self_collision.h). The motion bound M covers every point of
+  // the arm, so the gap between two sections changes by at most 2M over an interval: the test runs
+  // on c(τ) = min(d_env(τ), d_self(τ)/2), which moves by at most M, with the same rule.
+  bool self_collision = false;
 };
 
 struct MotionCheckResult {
   bool collision = false;
   // Collision: a τ whose exact clearance is ≤ the contact tolerance ε (exact-algorithm.md §4.3,
-  // contact_tolerance()), so the arm touches the object there. Free: −1.
+  // contact_tolerance()), so the arm touches the object (or, with self_collision, itself) there.
+  // Free: −1.
+  bool self = false;  // collision: the witness is a self-collision (and not an object contact)
   double witness_tau = -1;
   // Free: a certified lower bound on the clearance along the whole motion, the least
-  // (d(a) + d(b) − M_ab)/2 over the accepted intervals (> 0). Collision: 0.
+  // (d(a) + d(b) − M_ab)/2 over the accepted intervals (> 0). Collision: 0. With self_collision,
+  // d = min(d_env, d_self/2): the object clearance is ≥ it and the self clearance ≥ twice it.
   double clearance_bound = 0;
   // The budget ran out with intervals still undecided (a motion grazing the object with clearance
   // just above ε). Reported as a collision, the conservative answer; witness_tau is then the sampled
