@@ -20,14 +20,19 @@ namespace cdecom::cli {
 int check_motion(int argc, char** argv) {
   const Options opts = parse_options(argc, argv, 2,
                                      {"--arm", "--mesh", "--scale", "--translate", "--rotate-rpy", "--from", "--to",
-                                      "--method", "--caps", "--out"});
+                                      "--method", "--caps", "--out"},
+                                     {"--self-collision"});
   if (!opts.positional.empty())
     throw InputError("check-motion: unexpected argument '" + opts.positional[0] + "' (see --help)");
   const CapModel caps = cap_model_from_string(opts.get("--caps", "flat"));
-  std::unique_ptr<MotionMethod> method = make_motion_method(opts.get("--method", "certified"), caps);
+  // --self-collision: the verdict also counts self-collision; the object is then optional.
+  const bool self = opts.has("--self-collision");
+  const bool with_object = !self || opts.has("--mesh");
+  std::unique_ptr<MotionMethod> method = make_motion_method(opts.get("--method", "certified"), caps, self);
   const ArmDescription arm = load_arm_description(opts.require("--arm"));
   const MeshPose pose = parse_pose(opts);
-  const LoadedMesh mesh = load_mesh(opts.require("--mesh"), pose);
+  LoadedMesh mesh;
+  if (with_object) mesh = load_mesh(opts.require("--mesh"), pose);
   const std::string from_path = opts.require("--from"), to_path = opts.require("--to");
   const std::vector<ConfigurationRow> from = load_configuration_table(from_path, arm, caps);
   const std::vector<ConfigurationRow> to = load_configuration_table(to_path, arm, caps);
@@ -46,7 +51,7 @@ int check_motion(int argc, char** argv) {
   }
 
   method->prepare_arm(arm);
-  method->prepare(mesh.mesh);
+  if (with_object) method->prepare(mesh.mesh);
   std::ostringstream out;
   out << "motion,collision,witness_tau,clearance_bound,queries,seconds\n";
   using Clock = std::chrono::steady_clock;

@@ -16,17 +16,20 @@ Usage:
       Load a mesh (PLY, OBJ, STL, OFF, Collada, glTF, ...) and print triangles read, zero-area
       triangles dropped, triangles kept, vertices, whether it is closed, and its bounding box.
   cdecom check --arm ARM.json --mesh MESHFILE [--scale S] [--translate X,Y,Z] [--rotate-rpy R,P,Y]
-               --configs CONFIGS.csv [--method NAME] [--caps flat|round] [--out OUT.csv]
+               --configs CONFIGS.csv [--method NAME] [--caps flat|round] [--self-collision] [--out OUT.csv]
       Check every configuration of CONFIGS.csv (header kappa1,s1,phi1,kappa2,...) against the mesh.
       Writes config,collision,distance,seconds (to OUT.csv, or stdout). Methods: exact (default),
       exact-nobvh, paper, fcl-mesh:N, fcl-capsules:K, bullet-gimpact:N, ode-opcode:N, cgal-points:N.
+      --self-collision appends self_collision,self_distance (the exact self query between sections);
+      --mesh may then be left out (collision and distance stay empty).
   cdecom check-motion --arm ARM.json --mesh MESHFILE [--scale S] [--translate X,Y,Z] [--rotate-rpy R,P,Y]
                       --from FROM.csv --to TO.csv [--method certified|discrete:R[:METHOD]]
-                      [--caps flat|round] [--out OUT.csv]
+                      [--caps flat|round] [--self-collision] [--out OUT.csv]
       Check the straight motion (kappa, s, phi per section, phi not wrapped) from row k of FROM.csv
       to row k of TO.csv. Writes motion,collision,witness_tau,clearance_bound,queries,seconds.
       certified (default) never misses a collision; discrete:R checks states R of the motion's
-      length apart with METHOD (default exact), endpoints included.
+      length apart with METHOD (default exact), endpoints included. --self-collision: the verdict
+      also counts self-collision between sections (then --mesh may be left out).
   cdecom validate --scene NAME|SCENE.json --set random:N|near:N:BAND --methods M1,M2,...
                   [--caps flat|round] [--seed S] [--threads T] [--out-dir DIR]
       Compare methods with the certified CGAL ground-truth oracle on a configuration set; writes

@@ -9,6 +9,7 @@
 #include "cdecom/methods/motion_method.h"
 #include "cdecom/motion/certified_motion.h"
 #include "cdecom/motion/motion_bound.h"
+#include "cdecom/query/self_collision.h"
 
 namespace cdecom {
 
@@ -16,11 +17,13 @@ namespace {
 
 class CertifiedMotionMethod final : public MotionMethod {
  public:
-  explicit CertifiedMotionMethod(CapModel caps) : caps_(caps) {}
+  CertifiedMotionMethod(CapModel caps, bool self) : caps_(caps), object_(prepare_object(TriangleMesh{})) {
+    options_.self_collision = self;
+  }
   std::string name() const override { return "certified"; }
   void prepare(const TriangleMesh& object) override { object_ = prepare_object(object); }
   MotionVerdict check(const Arm& q0, const Arm& q1) override {
-    const MotionCheckResult r = check_motion(q0, q1, caps_, object_);
+    const MotionCheckResult r = check_motion(q0, q1, caps_, object_, options_);
     MotionVerdict v;
     v.collision = r.collision;
     if (r.collision) v.witness_tau = r.witness_tau;
@@ -33,14 +36,18 @@ class CertifiedMotionMethod final : public MotionMethod {
  private:
   CapModel caps_;
   ExactObject object_;
+  MotionCheckOptions options_;
 };
 
 class DiscreteMotionMethod final : public MotionMethod {
  public:
-  DiscreteMotionMethod(std::string name, double R, std::unique_ptr<Method> method, CapModel caps)
-      : name_(std::move(name)), states_(discrete_states(R)), method_(std::move(method)), caps_(caps) {}
+  DiscreteMotionMethod(std::string name, double R, std::unique_ptr<Method> method, CapModel caps, bool self)
+      : name_(std::move(name)), states_(discrete_states(R)), method_(std::move(method)), caps_(caps), self_(self) {}
   std::string name() const override { return name_; }
-  void prepare(const TriangleMesh& object) override { method_->prepare(object); }
+  void prepare(const TriangleMesh& object) override {
+    method_->prepare(object);
+    has_object_ = true;
+  }
   void prepare_arm(const ArmDescription& arm) override { method_->prepare_arm(arm); }
   MotionVerdict check(const Arm& q0, const Arm& q1) override {
     validate_motion(q0, q1, caps_);
@@ -49,9 +56,14 @@ class DiscreteMotionMethod final : public MotionMethod {
     for (std::size_t k = 0; k <= segments; ++k) {
       const double tau = static_cast<double>(k) / static_cast<double>(segments);
       interpolate(q0, q1, tau, q_);
-      method_->set_configuration(q_);
       ++v.queries;
-      if (method_->collide()) {
+      bool hit = false;
+      if (has_object_) {
+        method_->set_configuration(q_);
+        hit = method_->collide();
+      }
+      if (!hit && self_) hit = self_collide(q_, caps_);
+      if (hit) {
         v.collision = true;
         v.witness_tau = tau;
         return v;
@@ -65,6 +77,7 @@ class DiscreteMotionMethod final : public MotionMethod {
   std::size_t states_;
   std::unique_ptr<Method> method_;
   CapModel caps_;
+  bool self_ = false, has_object_ = false;
   Arm q_;
 };
 
@@ -85,8 +98,8 @@ double motion_length(const Arm& q0, const Arm& q1) {
   return std::sqrt(sum);
 }
 
-std::unique_ptr<MotionMethod> make_motion_method(const std::string& spec, CapModel caps) {
-  if (spec == "certified") return std::make_unique<CertifiedMotionMethod>(caps);
+std::unique_ptr<MotionMethod> make_motion_method(const std::string& spec, CapModel caps, bool self_collision) {
+  if (spec == "certified") return std::make_unique<CertifiedMotionMethod>(caps, self_collision);
   const std::string prefix = "discrete:";
   if (spec.rfind(prefix, 0) == 0) {
     const std::size_t colon = spec.find(':', prefix.size());
@@ -102,7 +115,7 @@ std::unique_ptr<MotionMethod> make_motion_method(const std::string& spec, CapMod
     if (inner.empty()) throw InputError("--method '" + spec + "': empty method after 'discrete:R:'");
     if (inner.rfind("certified", 0) == 0 || inner.rfind("discrete", 0) == 0)
       throw InputError("--method '" + spec + "': discrete:R composes with a configuration method, not a motion method");
-    return std::make_unique<DiscreteMotionMethod>(spec, R, make_method(inner, caps), caps);
+    return std::make_unique<DiscreteMotionMethod>(spec, R, make_method(inner, caps), caps, self_collision);
   }
   throw InputError("--method '" + spec + "': unknown motion method (known: certified, discrete:R[:METHOD] with METHOD "
                    "any configuration method, e.g. discrete:0.01:exact)");

@@ -9,3 +9,5 @@ target_compile_definitions(test_scenes PRIVATE CDECOM_DATASETS="${PROJECT_SOURCE
 cdecom_add_test(test_check_motion SOURCES test_check_motion.cpp LIBS cdecom::io)
 add_dependencies(test_check_motion cdecom)
 cdecom_add_test(test_mesh_precision SOURCES test_mesh_precision.cpp LIBS cdecom::io)
+cdecom_add_test(test_check_self SOURCES test_check_self.cpp LIBS cdecom::io)
+add_dependencies(test_check_self cdecom)

@@ -39,8 +39,11 @@ class MotionMethod {
 };
 
 // "certified" or "discrete:R[:METHOD]" (METHOD any make_method name, colons included, e.g.
-// "discrete:0.01:fcl-capsules:16"). Throws InputError for a bad name or R.
-std::unique_ptr<MotionMethod> make_motion_method(const std::string& spec, CapModel caps);
+// "discrete:0.01:fcl-capsules:16"). Throws InputError for a bad name or R. self_collision: the
+// verdict also counts self-collision between sections (core query/self_collision.h; certified:
+// MotionCheckOptions::self_collision; discrete: the exact self query at every state). Without
+// prepare() the object is empty (self-collision only).
+std::unique_ptr<MotionMethod> make_motion_method(const std::string& spec, CapModel caps, bool self_collision = false);
 
 // The number of states discrete:R checks on a motion: ⌈1/R⌉ + 1.
 std::size_t discrete_states(double R);
