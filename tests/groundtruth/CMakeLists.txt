@@ -11,3 +11,5 @@ target_include_directories(test_validate_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests
 add_dependencies(test_validate_cli cdecom)
 # Motions: the motion ground truth, and certified exact checked against it.
 cdecom_add_test(test_motion_oracle SOURCES test_motion_oracle.cpp LIBS cdecom::groundtruth)
+# Self-collision: the oracle and the exact self query against it.
+cdecom_add_test(test_self_oracle SOURCES test_self_oracle.cpp LIBS cdecom::groundtruth)

@@ -143,9 +143,10 @@ SelfDistance self_distance_pair(const PreparedArm& arm, int a, int b) {
   const Found f = search(arm, -kInf, kInf, a, b);
   SelfDistance r;
   if (f.sa < 0) {
-    r.distance = kInf;
+    r.distance = r.clearance = kInf;
     return r;
   }
+  r.clearance = f.d;
   r.section_a = f.sa, r.section_b = f.sb;
   const double wa = arm.sections[f.sa].w, wb = arm.sections[f.sb].w;
   const Vec3 diff = f.pb - f.pa;

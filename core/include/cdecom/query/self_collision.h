@@ -34,6 +34,8 @@ namespace cdecom {
 struct SelfDistance {
   bool collision = false;
   double distance = 0;         // least separation over counted pairs; 0 when colliding; +inf if none
+  double clearance = 0;        // signed: backbone distance − w_a − w_b of that pair (< 0: overlap;
+                               // round-capped pieces, so for flat caps a lower bound); +inf if none
   int section_a = -1, section_b = -1;  // the pair attaining it (0-based, a < b)
   Vec3 on_a = Vec3::Zero();    // closest pair on the solids; when colliding one common point
   Vec3 on_b = Vec3::Zero();
