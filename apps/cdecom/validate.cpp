@@ -31,6 +31,7 @@
 #include "cdecom/methods/method.h"
 #include "commands.h"
 #include "options.h"
+#include "validate_self.h"
 
 namespace cdecom::cli {
 
@@ -39,6 +40,8 @@ namespace {
 const char* kUsage = R"(Usage:
   cdecom validate --scene NAME|SCENE.json --set random:N|near:N:BAND --methods M1,M2,...
                   [--caps flat|round] [--seed S] [--threads T] [--tolerance T] [--out-dir DIR]
+  cdecom validate --self-collision --arm ARM.json|--scene NAME --set random:N|near:N:BAND
+                  [--methods exact] [--caps flat|round] [--seed S] [--threads T] [--out-dir DIR]
 Runs each method (exact, paper, fcl-mesh:N, ...) and the certified ground-truth oracle on the same
 configurations. NAME resolves to datasets/scenes/NAME.json of the source tree. near:N:BAND gives N
 configurations whose certified clearance lies within BAND x (smallest tube radius) of contact,
@@ -142,7 +145,9 @@ int validate(int argc, char** argv) {
     }
   const double load_at_start = load_average();
   const Options opts = parse_options(argc, argv, 2,
-                                     {"--scene", "--set", "--methods", "--caps", "--seed", "--threads", "--tolerance", "--out-dir"});
+                                     {"--scene", "--set", "--methods", "--caps", "--seed", "--threads", "--tolerance", "--out-dir",
+                                      "--arm"},
+                                     {"--self-collision"});
   if (!opts.positional.empty())
     throw InputError("validate: unexpected argument '" + opts.positional[0] + "' (see --help)");
   const CapModel caps = cap_model_from_string(opts.get("--caps", "flat"));
@@ -161,6 +166,23 @@ int validate(int argc, char** argv) {
   if (!(oracle_options.tolerance_rel >= 1e-12 && oracle_options.tolerance_rel <= 0.1))
     throw InputError("--tolerance: must be a number from 1e-12 to 0.1");
   oracle_options.tolerance_abs = oracle_options.tolerance_rel / 100;
+  if (opts.has("--self-collision")) {
+    Options self_opts = opts;
+    if (opts.has("--scene")) self_opts.values["--scene-path"] = resolve_scene(opts.get("--scene"));
+    const std::string git = run_capture("git -C '" + std::string(CDECOM_SOURCE_DIR) + "' rev-parse HEAD");
+    const std::string dirty =
+        git.empty() ? "" : run_capture("git -C '" + std::string(CDECOM_SOURCE_DIR) +
+                                       "' status --porcelain -- . ':(exclude)results' ':(exclude)paper/cdecom.pdf'");
+    const nlohmann::json provenance = {{"git_revision", git.empty() ? "unknown" : git},
+                                       {"git_dirty", !dirty.empty()},
+                                       {"load_average_at_start", load_at_start},
+                                       {"date", utc_now()},
+                                       {"cpu", cpu_model()},
+                                       {"cores", hw},
+                                       {"compiler", __VERSION__}};
+    return validate_self(self_opts, caps, spec, seed, threads, oracle_options.tolerance_rel, provenance);
+  }
+  if (opts.has("--arm")) throw InputError("validate: --arm is only for --self-collision (otherwise the scene's arm)");
   std::vector<std::string> method_names;
   {
     std::stringstream ss(opts.require("--methods"));

@@ -183,7 +183,8 @@ SelfOracleResult self_oracle(const Arm& arm, CapModel caps, const SelfOracleOpti
     // Flat caps refine the round-capped bracket [lo, round_hi]: the flat upper bound need not meet
     // it (closest pair at a cap).
     const double top_hi = caps == CapModel::flat ? round_hi : hi;
-    if (top_hi - lo <= opt.tolerance_abs * L + opt.tolerance_rel * std::abs(top_hi)) break;
+    // Narrow enough, and the sign decided (near-contact sets sit closer to 0 than the tolerance).
+    if (top_hi - lo <= opt.tolerance_abs * L + opt.tolerance_rel * std::abs(top_hi) && (lo > 0 || top_hi <= 0)) break;
     if (++items > opt.max_items) break;
     heap.pop();
     if (lo >= top_hi) continue;

@@ -13,3 +13,7 @@ add_dependencies(test_validate_cli cdecom)
 cdecom_add_test(test_motion_oracle SOURCES test_motion_oracle.cpp LIBS cdecom::groundtruth)
 # Self-collision: the oracle and the exact self query against it.
 cdecom_add_test(test_self_oracle SOURCES test_self_oracle.cpp LIBS cdecom::groundtruth)
+cdecom_add_test(test_validate_self_cli SOURCES test_validate_self_cli.cpp LIBS cdecom::io)
+target_compile_definitions(test_validate_self_cli PRIVATE ${_gt_defs})
+target_include_directories(test_validate_self_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
+add_dependencies(test_validate_self_cli cdecom)

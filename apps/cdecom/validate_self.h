@@ -1,0 +1,18 @@
+#pragma once
+// cdecom validate --self-collision: the exact self query against the self-collision oracle
+// (groundtruth/self_oracle.h) on a configuration set of the arm.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+
+#include "cdecom/arm.h"
+#include "cdecom/groundtruth/configuration_sets.h"
+#include "options.h"
+
+namespace cdecom::cli {
+
+// provenance: git revision, date, machine (filled by validate.cpp), copied into the .meta.json.
+int validate_self(const Options& opts, CapModel caps, const ConfigurationSetSpec& spec, std::uint64_t seed,
+                  int threads, double tolerance_rel, nlohmann::json provenance);
+
+}  // namespace cdecom::cli
