@@ -12,11 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "cdecom/distance/subarc_subarc.h"
 #include "cdecom/distance/subarc_triangle.h"
 #include "cdecom/io/random_configurations.h"
 #include "cdecom/io/scene.h"
 #include "cdecom/query/arm_mesh.h"
 #include "cdecom/query/batch.h"
+#include "cdecom/query/self_collision.h"
 
 using namespace cdecom;
 
@@ -169,6 +171,68 @@ void BM_Kernel(benchmark::State& state) {
   state.counters["median_us"] = median(us);  // includes two clock reads (about 0.04 µs)
 }
 BENCHMARK(BM_Kernel);
+
+// The arc–arc kernel alone (motion-and-planning.md §4): random sub-arc pairs within ~0.1 m of each
+// other, like the section pairs the sphere culling lets through.
+void BM_ArcArcKernel(benchmark::State& state) {
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<SubArc> a, b;
+  for (int i = 0; i < 4096; ++i) {
+    Arm arm;
+    arm.sections = {{8 * u(rng), 0.3, 3 * u(rng), 0.04}};
+    a.push_back(make_subarcs(arm, forward_kinematics(arm))[0]);
+    Arm other;
+    other.base.translation() = a.back().point(0.5) + 0.1 * Vec3(u(rng), u(rng), u(rng));
+    other.base.linear() = Eigen::AngleAxisd(3 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    other.sections = {{10 * u(rng), 0.25, 3 * u(rng), 0.03}};
+    b.push_back(make_subarcs(other, forward_kinematics(other))[0]);
+  }
+  std::size_t k = 0;
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  for (auto _ : state) {
+    const std::size_t i = k++ & 4095;
+    const auto t0 = std::chrono::steady_clock::now();
+    const SubArcSubArcResult r = distance_subarc_subarc(a[i], b[i]);
+    benchmark::DoNotOptimize(r.distance);
+    if (us.size() < us.capacity())
+      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  state.counters["median_us"] = median(us);  // includes two clock reads (about 0.04 µs)
+}
+BENCHMARK(BM_ArcArcKernel);
+
+// Whole-arm self queries, single-shot (prepare_arm + query) on the teapot scene's 3-section arm,
+// random configurations (the same 2000 as the object benchmarks).
+void BM_Self(benchmark::State& state, CapModel caps, bool distance_query) {
+  const Fixture& f = fixture("teapot");
+  std::size_t k = 0;
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  PreparedArm prepared;
+  int hits = 0;
+  for (auto _ : state) {
+    const Arm& a = f.arms[k++ % f.arms.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    prepare_arm(a, caps, prepared);
+    if (distance_query) {
+      const SelfDistance d = self_distance(prepared);
+      hits += d.collision;
+      benchmark::DoNotOptimize(d.distance);
+    } else {
+      hits += self_collide(prepared);
+    }
+    if (us.size() < us.capacity())
+      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  state.counters["median_us"] = median(us);
+  state.counters["self_colliding_fraction"] = static_cast<double>(hits) / std::max<std::size_t>(k, 1);
+}
+BENCHMARK_CAPTURE(BM_Self, collide_flat, CapModel::flat, false);
+BENCHMARK_CAPTURE(BM_Self, collide_round, CapModel::round, false);
+BENCHMARK_CAPTURE(BM_Self, distance_flat, CapModel::flat, true);
+BENCHMARK_CAPTURE(BM_Self, distance_round, CapModel::round, true);
 
 }  // namespace
 

@@ -27,11 +27,17 @@ namespace {
 
 constexpr double kU = 0x1p-53;
 
-constexpr double binom(int n, int k) {
-  double r = 1;
-  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
-  return r;
-}
+// Binomial coefficients C(n, k), n ≤ 12, as a table (the products below are the hot loop).
+struct Binomials {
+  double c[13][13] = {};
+  constexpr Binomials() {
+    for (int n = 0; n <= 12; ++n) {
+      c[n][0] = 1;
+      for (int k = 1; k <= n; ++k) c[n][k] = c[n][k - 1] * (n - k + 1) / k;
+    }
+  }
+};
+constexpr Binomials kBinom;
 
 // A Bernstein polynomial of degree ≤ 12 with a running bound on the absolute rounding error of
 // each coefficient (first-order forward analysis). Products of |terms| would overstate the error
@@ -49,7 +55,7 @@ Poly mul(const Poly& p, const Poly& q) {
   double sum_abs[13] = {};
   for (int i = 0; i <= p.n; ++i)
     for (int j = 0; j <= q.n; ++j) {
-      const double f = binom(p.n, i) * binom(q.n, j) / binom(r.n, i + j);
+      const double f = kBinom.c[p.n][i] * kBinom.c[q.n][j] / kBinom.c[r.n][i + j];
       const double t = f * p.c[i] * q.c[j];
       r.c[i + j] += t;
       sum_abs[i + j] += std::abs(t);
