@@ -62,4 +62,19 @@ TEST(MotionSelf, FreeMotionHasACertifiedBound) {
   }
 }
 
+TEST(MotionSelf, ShortMotionBoundIsHalfTheSelfGapMinusTheMotionBound) {
+  // A motion so short that [0, 1] is accepted at once: with d = d_self/2 at both ends (no object),
+  // the bound is (d(0) + d(1) − M)/2, M = motion_bound(q0, q1) (up to its 1e-9 relative slack).
+  const ExactObject empty = prepare_object(TriangleMesh{});
+  MotionCheckOptions opt;
+  opt.self_collision = true;
+  const Arm q0 = folded(kPi / 2), q1 = folded(kPi / 2 + 1e-4);
+  const MotionCheckResult r = check_motion(q0, q1, CapModel::round, empty, opt);
+  ASSERT_FALSE(r.collision);
+  EXPECT_EQ(r.queries, 2u);
+  const double s0 = self_distance(q0, CapModel::round).distance, s1 = self_distance(q1, CapModel::round).distance;
+  const double M = motion_bound(q0, q1);
+  EXPECT_NEAR(r.clearance_bound, 0.5 * (0.5 * s0 + 0.5 * s1 - M), 1e-9 * M + 1e-15);
+}
+
 }  // namespace
