@@ -205,3 +205,30 @@ TEST(Bernstein, RandomKnownRoots) {
   }
   EXPECT_LT(max_err, 1e-11);
 }
+
+// Degrees 5..12 (the sub-arc–sub-arc kernel uses 12; 5..11 are elevated to 12): known simple
+// roots, some outside [0, 1], and evaluation against the product form.
+TEST(Bernstein, HigherDegreesKnownRoots) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(0.02, 0.98), outside(1.1, 2.0);
+  for (int degree = 5; degree <= 12; ++degree)
+    for (int it = 0; it < 200; ++it) {
+      std::vector<double> inside, all;
+      for (int k = 0; k < degree; ++k) {
+        const double r = k % 3 == 2 ? -outside(rng) : u(rng);
+        all.push_back(r);
+        if (r >= 0) inside.push_back(r);
+      }
+      std::sort(inside.begin(), inside.end());
+      bool separated = true;
+      for (std::size_t k = 1; k < inside.size(); ++k) separated &= inside[k] - inside[k - 1] > 1e-2;
+      if (!separated) continue;
+      const std::vector<double> c = from_roots(all);
+      const std::vector<double> r = roots_of(c);
+      ASSERT_EQ(r.size(), inside.size()) << "degree " << degree << " it " << it;
+      for (std::size_t k = 0; k < r.size(); ++k) EXPECT_NEAR(r[k], inside[k], 1e-9) << degree;
+      double prod = 1;
+      for (double x : all) prod *= 0.37 - x;
+      EXPECT_NEAR(bernstein_eval(c.data(), degree, 0.37), prod, 1e-13) << degree;
+    }
+}

@@ -166,7 +166,14 @@ double bernstein_eval(const double* coeff, int degree, double t) {
     case 2: return eval<2>(coeff, t);
     case 3: return eval<3>(coeff, t);
     case 4: return eval<4>(coeff, t);
-    default: return eval<12>(coeff, t);
+    case 12: return eval<12>(coeff, t);
+    default: {  // 5..11: de Casteljau on a copy
+      double c[kBernsteinMaxDegree + 1];
+      for (int k = 0; k <= degree; ++k) c[k] = coeff[k];
+      for (int r = 1; r <= degree; ++r)
+        for (int k = 0; k <= degree - r; ++k) c[k] = (1 - t) * c[k] + t * c[k + 1];
+      return c[0];
+    }
   }
 }
 
@@ -178,7 +185,21 @@ void bernstein_roots(const double* coeff, const double* magnitude, int degree, B
     case 2: roots_of_degree<2>(coeff, magnitude, out); break;
     case 3: roots_of_degree<3>(coeff, magnitude, out); break;
     case 4: roots_of_degree<4>(coeff, magnitude, out); break;
-    default: roots_of_degree<12>(coeff, magnitude, out); break;
+    case 12: roots_of_degree<12>(coeff, magnitude, out); break;
+    default: {  // 5..11: elevated to 12 (same polynomial; magnitudes elevated alike)
+      double c[kBernsteinMaxDegree + 1], m[kBernsteinMaxDegree + 1];
+      for (int k = 0; k <= degree; ++k) c[k] = coeff[k], m[k] = magnitude ? magnitude[k] : std::abs(coeff[k]);
+      for (int n = degree; n < kBernsteinMaxDegree; ++n) {
+        c[n + 1] = c[n], m[n + 1] = m[n];
+        for (int k = n; k >= 1; --k) {
+          const double a = static_cast<double>(k) / (n + 1);
+          c[k] = a * c[k - 1] + (1 - a) * c[k];
+          m[k] = a * m[k - 1] + (1 - a) * m[k];
+        }
+      }
+      roots_of_degree<12>(c, m, out);
+      break;
+    }
   }
 }
 

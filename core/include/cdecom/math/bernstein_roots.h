@@ -1,6 +1,6 @@
 #pragma once
-// Real roots on [0, 1] of a polynomial in Bernstein form (degree 1..4 and 12; the sub-arc–triangle
-// kernel uses 2 and 4, the sub-arc–sub-arc kernel 12 — a lower degree d is passed elevated to 12),
+// Real roots on [0, 1] of a polynomial in Bernstein form (degree 1..12; the sub-arc–triangle
+// kernel uses 2 and 4, the sub-arc–sub-arc kernel 12; degrees 5..11 are elevated to 12),
 // by Descartes' rule of signs with de Casteljau subdivision and Illinois refinement (design note
 // §4.2). Coefficients whose magnitude is below 32u·(sum of |terms| of their formula) are treated
 // as sign-ambiguous; they force subdivision, and an interval whose coefficients are all ambiguous
@@ -21,7 +21,7 @@ struct BernsteinRoots {
 
 // coeff[0..degree]: Bernstein coefficients on [0, 1]. magnitude[0..degree] (≥ 0): the sum of the
 // absolute values of the terms each coefficient was computed from (its rounding-error scale);
-// pass nullptr to use |coeff| itself. Precondition: degree ∈ {1, 2, 3, 4, 12}.
+// pass nullptr to use |coeff| itself. Precondition: 1 ≤ degree ≤ kBernsteinMaxDegree.
 void bernstein_roots(const double* coeff, const double* magnitude, int degree, BernsteinRoots& out);
 
 // Value at t of the Bernstein polynomial coeff[0..degree] (de Casteljau).
