@@ -1,6 +1,6 @@
 # Google Benchmark binaries (build/bin/bench_*), JSON with --benchmark_format=json.
 add_executable(bench_exact bench_exact.cpp)
-target_link_libraries(bench_exact PRIVATE cdecom::io cdecom::core benchmark::benchmark)
+target_link_libraries(bench_exact PRIVATE cdecom_harness cdecom::io cdecom::core benchmark::benchmark)
 target_compile_definitions(bench_exact PRIVATE CDECOM_DATASETS="${PROJECT_SOURCE_DIR}/datasets")
 cdecom_warnings(bench_exact)
 
@@ -26,3 +26,9 @@ cdecom_warnings(bench_tool)
 add_executable(bench_motion bench_motion.cpp)
 target_link_libraries(bench_motion PRIVATE cdecom_harness cdecom::methods cdecom::groundtruth)
 cdecom_warnings(bench_motion)
+
+# Callgrind driver: a fixed number of bench_exact's queries in one function (instruction counts and
+# kernel calls per query, scripts/make_core_performance.py).
+add_executable(core_counts core_counts.cpp)
+target_link_libraries(core_counts PRIVATE cdecom_harness cdecom::io cdecom::core)
+cdecom_warnings(core_counts)

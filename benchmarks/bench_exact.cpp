@@ -1,5 +1,5 @@
-// Google Benchmark timings of the exact core (issue targets: boolean ≤ 10 µs teapot / 20 µs bunny,
-// distance ≤ 50 µs, batch ≥ 100,000 configurations/s, kernel ≤ 0.5 µs). Each benchmark walks a
+// Google Benchmark timings of the exact core (issue 17 targets: boolean single-shot ≤ 2 µs teapot / 2.5 µs
+// bunny, distance ≤ 10 µs teapot flat, kernel ≤ 0.5 µs, batch ≥ 10⁶ configurations/s on 2 cores). Each benchmark walks a
 // fixed, seeded set of random configurations in a scene placed so that about half collide, so
 // every iteration is a different configuration (single-shot, as a planner sees it). The counter
 // median_us is the median over configurations; the reported time is their mean.
@@ -17,34 +17,15 @@
 #include "cdecom/io/scene.h"
 #include "cdecom/query/arm_mesh.h"
 #include "cdecom/query/batch.h"
+#include "cdecom/query/clearance_above.h"
+#include "exact_fixture.h"
 
 using namespace cdecom;
 
 namespace {
 
-struct Fixture {
-  Scene scene;
-  ExactObject object;
-  std::vector<Arm> arms;
-  std::vector<PreparedArm> prepared[2];  // flat, round
-  double colliding_fraction = 0;
-};
-
-const Fixture& fixture(const std::string& name) {
-  static std::map<std::string, Fixture> cache;
-  auto it = cache.find(name);
-  if (it != cache.end()) return it->second;
-  Fixture f;
-  f.scene = load_scene(std::string(CDECOM_DATASETS) + "/scenes/" + name + ".json");
-  f.object = prepare_object(f.scene.object);
-  f.arms = random_configurations(f.scene.arm, 2000, 2012);
-  for (int c = 0; c < 2; ++c)
-    for (const Arm& a : f.arms) f.prepared[c].push_back(prepare_arm(a, c == 0 ? CapModel::flat : CapModel::round));
-  int hits = 0;
-  for (const PreparedArm& a : f.prepared[0]) hits += collide(a, f.object);
-  f.colliding_fraction = static_cast<double>(hits) / f.arms.size();
-  return cache.emplace(name, std::move(f)).first->second;
-}
+using Fixture = bench::ExactFixture;
+const Fixture& fixture(const std::string& name) { return bench::exact_fixture(name); }
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -52,7 +33,7 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-enum class Query { collide, distance };
+enum class Query { collide, distance, clearance };
 
 // single_shot: prepare_arm (validation + kinematics + bounds) and the query per configuration;
 // otherwise the arm is prepared beforehand and only the query is timed.
@@ -77,6 +58,8 @@ void run(benchmark::State& state, const std::string& scene, Query query, CapMode
     bool hit;
     if (query == Query::collide) {
       hit = collide(*arm, f.object, options);
+    } else if (query == Query::clearance) {
+      hit = !clearance_above(*arm, f.object, 0.01, options);  // "hit": clearance ≤ 1 cm
     } else {
       const ArmMeshDistance d = distance(*arm, f.object, options);
       benchmark::DoNotOptimize(d.distance);
@@ -95,10 +78,12 @@ void run(benchmark::State& state, const std::string& scene, Query query, CapMode
 }
 
 void register_all() {
-  for (const std::string scene : {"teapot", "bunny", "sphere"}) {
+  for (const std::string scene : {"teapot", "bunny", "sphere", "bunny-69k"}) {
     for (const CapModel caps : {CapModel::flat, CapModel::round}) {
       const std::string cm = caps == CapModel::flat ? "flat" : "round";
       for (const Traversal tr : {Traversal::bvh, Traversal::brute_force}) {
+        // Brute force over 69,666 triangles takes a tenth of a second per query: BVH only there.
+        if (scene == "bunny-69k" && tr == Traversal::brute_force) continue;
         const std::string t = tr == Traversal::bvh ? "bvh" : "nobvh";
         benchmark::RegisterBenchmark(("Exact/collide/" + scene + "/" + cm + "/" + t + "/single_shot").c_str(),
                                      [=](benchmark::State& s) { run(s, scene, Query::collide, caps, tr, true); });
@@ -106,6 +91,9 @@ void register_all() {
                                      [=](benchmark::State& s) { run(s, scene, Query::collide, caps, tr, false); });
         benchmark::RegisterBenchmark(("Exact/distance/" + scene + "/" + cm + "/" + t + "/single_shot").c_str(),
                                      [=](benchmark::State& s) { run(s, scene, Query::distance, caps, tr, true); });
+        // clearance_above(t = 1 cm), the early-exit lower-bound query of motion checks.
+        benchmark::RegisterBenchmark(("Exact/clearance/" + scene + "/" + cm + "/" + t + "/single_shot").c_str(),
+                                     [=](benchmark::State& s) { run(s, scene, Query::clearance, caps, tr, true); });
       }
     }
   }
@@ -142,19 +130,9 @@ BENCHMARK(BM_Batch100k)->Name("Batch100k/teapot/all_cores")->UseRealTime()->Meas
 
 // The kernel alone: random (sub-arc, triangle) pairs near the arc, like the pairs the BVH lets through.
 void BM_Kernel(benchmark::State& state) {
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<SubArc> arcs;
-  std::vector<std::array<Vec3, 3>> tris;
-  for (int i = 0; i < 4096; ++i) {
-    Arm arm;
-    arm.sections = {{8 * u(rng), 0.3, 3 * u(rng), 0.04}};
-    std::vector<SubArc> a = make_subarcs(arm, forward_kinematics(arm));
-    arcs.push_back(a[0]);
-    const Vec3 c = a[0].point(0.5 + 0.5 * u(rng)) + 0.08 * Vec3(u(rng), u(rng), u(rng));
-    tris.push_back({c + 0.05 * Vec3(u(rng), u(rng), u(rng)), c + 0.05 * Vec3(u(rng), u(rng), u(rng)),
-                    c + 0.05 * Vec3(u(rng), u(rng), u(rng))});
-  }
+  const bench::KernelPairs& p = bench::kernel_pairs();
+  const auto& arcs = p.arcs;
+  const auto& tris = p.triangles;
   std::size_t k = 0;
   std::vector<double> us;
   us.reserve(1 << 20);

@@ -420,20 +420,6 @@ struct ObjectCase {
   std::string scene;  // whose arm ranges give the configurations
 };
 
-// The 69k bunny posed onto the 3,851-triangle one: turned like the bunny scene (both files are y-up:
-// their extents have the same ratios), then scaled and moved onto its bounding box (largest extent
-// and centre).
-TriangleMesh bunny69k_like_scene() {
-  const std::string path = datasets_dir() + "/cache/bunny-69k.obj";
-  const Eigen::AlignedBox3d target = bounding_box(scene("bunny").object);
-  MeshPose pose;
-  pose.rpy = Vec3(1.5707963267948966, 0, 0);
-  const Eigen::AlignedBox3d b = bounding_box(load_mesh(path, pose).mesh);
-  pose.scale = target.sizes().maxCoeff() / b.sizes().maxCoeff();
-  pose.translation = target.center() - pose.scale * b.center();
-  return load_mesh(path, pose).mesh;
-}
-
 const ObjectCase& object_case(const std::string& name) {
   static std::map<std::string, ObjectCase> cache;
   auto it = cache.find(name);

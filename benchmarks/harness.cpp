@@ -5,6 +5,7 @@
 
 #include "cdecom/error.h"
 #include "cdecom/io/configuration_table.h"
+#include "cdecom/io/mesh_loader.h"
 #include "cdecom/kinematics/forward.h"
 
 namespace cdecom::harness {
@@ -86,6 +87,20 @@ const Scene& scene(const std::string& name) {
   auto it = cache.find(name);
   if (it == cache.end()) it = cache.emplace(name, load_scene(datasets_dir() + "/scenes/" + name + ".json")).first;
   return it->second;
+}
+
+// The 69k bunny posed onto the 3,851-triangle one: turned like the bunny scene (both files are y-up:
+// their extents have the same ratios), then scaled and moved onto its bounding box (largest extent
+// and centre).
+TriangleMesh bunny69k_like_scene() {
+  const std::string path = datasets_dir() + "/cache/bunny-69k.obj";
+  const Eigen::AlignedBox3d target = bounding_box(scene("bunny").object);
+  MeshPose pose;
+  pose.rpy = Vec3(1.5707963267948966, 0, 0);
+  const Eigen::AlignedBox3d b = bounding_box(load_mesh(path, pose).mesh);
+  pose.scale = target.sizes().maxCoeff() / b.sizes().maxCoeff();
+  pose.translation = target.center() - pose.scale * b.center();
+  return load_mesh(path, pose).mesh;
 }
 
 std::vector<Arm> load_configs(const std::string& file, const Scene& scene) {

@@ -43,6 +43,10 @@ std::string datasets_dir();
 // Scene by name (datasets/scenes/NAME.json), cached.
 const Scene& scene(const std::string& name);
 
+// The 69k-triangle bunny (datasets/cache/bunny-69k.obj) posed onto the bunny scene's object
+// (same turn, largest extent and box centre), for object-resolution runs.
+TriangleMesh bunny69k_like_scene();
+
 // Configurations of a versioned file under datasets/configs (w from the scene's arm).
 std::vector<Arm> load_configs(const std::string& file, const Scene& scene);
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/kinematics/stable_functions.h"
@@ -33,20 +34,37 @@ void subarc_piece_spheres(const SubArc& arc, int pieces, Sphere* out) {
   }
 }
 
-void subarc_piece_capsules(const SubArc& arc, int pieces, Capsule* out) {
-  const int n = std::max(1, pieces);
-  const double step = arc.len / n;
+PieceShape piece_shape(double kappa, double len, int pieces) {
+  PieceShape p;
+  p.pieces = std::clamp(pieces, 1, PieceShape::kMaxPieces);
+  p.step = len / p.pieces;
   // Sagitta (1 − cos(κL/2))/|κ| = (L/2)|sin(κL/4)| sinc(κL/4): no cancellation, no 1/κ.
-  const double q = 0.25 * arc.kappa * step;
-  const double sag = 0.5 * step * std::abs(std::sin(q)) * sinc(q);
+  const double q = 0.25 * kappa * p.step;
+  p.sag = 0.5 * p.step * std::abs(std::sin(q)) * sinc(q);
+  for (int k = 0; k + 1 < p.pieces; ++k) {
+    const Vec3 off = arc_offset(kappa, (k + 1) * p.step);
+    p.x[k] = off.x(), p.z[k] = off.z();
+  }
+  return p;
+}
+
+void subarc_piece_capsules(const SubArc& arc, const PieceShape& shape, Capsule* out) {
+  const int n = shape.pieces;
+  // backbone_point(f0, κ, σ) = origin + X(σ)·x + Z(σ)·z, with the shared offsets.
+  const Vec3 o = arc.f0.translation(), x = arc.f0.linear().col(0), z = arc.f0.linear().col(2);
   Vec3 a = arc.B0;
   for (int k = 0; k < n; ++k) {
-    const Vec3 b = k + 1 == n ? arc.B2 : backbone_point(arc.f0, arc.kappa, (k + 1) * step);
+    const Vec3 b = k + 1 == n ? arc.B2 : Vec3(o + shape.x[k] * x + shape.z[k] * z);
     out[k].a = a;
     out[k].b = b;
-    out[k].radius = sag * (1 + 1e-12) + 1e-15 * (a.cwiseAbs().maxCoeff() + step);
+    out[k].radius = shape.sag * (1 + 1e-12) + 1e-15 * (a.cwiseAbs().maxCoeff() + shape.step);
     a = b;
   }
+}
+
+void subarc_piece_capsules(const SubArc& arc, int pieces, Capsule* out) {
+  if (pieces > PieceShape::kMaxPieces) throw std::invalid_argument("subarc_piece_capsules: more than 64 pieces");
+  subarc_piece_capsules(arc, piece_shape(arc.kappa, arc.len, pieces), out);
 }
 
 Eigen::AlignedBox3d section_backbone_box(const Frame& F, const Section& sec) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cdecom/distance/point_subarc.h"
 #include "cdecom/distance/point_triangle.h"
@@ -64,12 +65,29 @@ double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0, const Vec3& v1,
                                               const Vec3& v2) {
+  return distance_subarc_triangle(arc, v0, v1, v2, std::numeric_limits<double>::infinity(), false);
+}
+
+SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0, const Vec3& v1, const Vec3& v2,
+                                              double upper, bool first_below) {
   const Vec3* V[3] = {&v0, &v1, &v2};
   const double w = arc.omega;
   const Vec3 M = 0.5 * (arc.B0 + arc.B2);
   const double rho = 0.5 * (arc.B2 - arc.B0).norm();
 
+  // Starting from just above the cut, every candidate ≤ upper is still offered in order, so the
+  // minimum (when ≤ upper) and its tie-break are unchanged; larger ones are only skipped earlier.
   Best best;
+  best.d = std::nextafter(upper, std::numeric_limits<double>::infinity());
+  const auto result = [&]() {
+    SubArcTriangleResult r;
+    r.distance = best.d <= upper ? best.d : std::numeric_limits<double>::infinity();
+    r.lambda = best.lambda;
+    r.on_arc = best.on_arc;
+    r.on_triangle = best.on_triangle;
+    return r;
+  };
+  const auto decided = [&]() { return first_below && best.d <= upper; };
 
   // (C) Arc endpoints against the triangle (point–segment for zero-area triangles, §4.3).
   {
@@ -78,6 +96,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
     const Vec3 q2 = closest_point_triangle(arc.B2, v0, v1, v2);
     best.offer((arc.B2 - q2).norm(), 1.0, arc.B2, q2);
   }
+  if (decided()) return result();
 
   // Triangle plane; zero-area triangles (area < 64u·diam², §4.3) skip (A) and (B).
   const Vec3 e01 = v1 - v0, e02 = v2 - v0, e12 = v2 - v1;
@@ -130,6 +149,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
         best.offer(std::abs(p.eta), roots.root[k], p.x, p.f);
       }
     }
+    if (decided()) return result();
 
     // (B) Tangent parallel to the plane with the foot inside T. On one side of the plane every
     // height is a convex combination of h0, h1, h2, so min|h_k| bounds these candidates.
@@ -144,6 +164,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
         if (inside(p.f)) best.offer(std::abs(p.eta), roots.root[k], p.x, p.f);
       }
     }
+    if (decided()) return result();
   }
 
   // (D) Triangle vertices against the arc (interior and ends), §2 formula.
@@ -151,6 +172,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
     if (cannot_improve((*v - M).norm(), rho, best.d)) continue;
     const PointSubArcResult p = distance_point_subarc(*v, arc);
     if (p.distance < best.d) best.offer(p.distance, lambda_of_sigma(arc, p.sigma), p.on_arc, *v);
+    if (decided()) return result();
   }
 
   // (E) Edge interiors against the arc interior: the Bernstein quartic G = M·T̃.
@@ -181,14 +203,9 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
       const Vec3 y = a + t * e;
       best.offer((x - y).norm(), roots.root[k], x, y);
     }
+    if (decided()) return result();
   }
-
-  SubArcTriangleResult r;
-  r.distance = best.d;
-  r.lambda = best.lambda;
-  r.on_arc = best.on_arc;
-  r.on_triangle = best.on_triangle;
-  return r;
+  return result();
 }
 
 }  // namespace cdecom

@@ -8,8 +8,11 @@ namespace cdecom {
 
 Vec3 arc_offset(double kappa, double sigma) {
   const double theta = kappa * sigma;
-  // (cos θ − 1)/κ = −σ sin(θ/2) sinc(θ/2): the 1 − cos cancellation removed (§1).
-  const double X = -sigma * std::sin(0.5 * theta) * sinc(0.5 * theta);
+  // (cos θ − 1)/κ = −σ sin(θ/2) sinc(θ/2): the 1 − cos cancellation removed (§1). sin(θ/2) is
+  // evaluated once and shared with the sinc (the same value sinc(θ/2) would compute).
+  const double h = 0.5 * theta, sh = std::sin(h), h2 = h * h;
+  const double sinc_h = std::abs(h) >= 1e-4 ? sh / h : 1.0 - h2 / 6.0 + h2 * h2 / 120.0;
+  const double X = -sigma * sh * sinc_h;
   const double Z = sigma * sinc(theta);
   return {X, 0.0, Z};
 }
@@ -32,7 +35,14 @@ Frame section_transform(double kappa, double sigma, double phi) {
 
 ArmFrames forward_kinematics(const Arm& arm) {
   ArmFrames frames;
+  forward_kinematics(arm, frames);
+  return frames;
+}
+
+void forward_kinematics(const Arm& arm, ArmFrames& frames) {
   const std::size_t n = arm.sections.size();
+  frames.start.clear();
+  frames.tip.clear();
   frames.start.reserve(n);
   frames.tip.reserve(n);
   Frame G = arm.base;
@@ -40,18 +50,21 @@ ArmFrames forward_kinematics(const Arm& arm) {
     const Section& sec = arm.sections[i];
     // Rz(φ_i) moves neither origin nor z, so sections join tangentially (§1 "Chain").
     Frame F = G * Frame(Eigen::AngleAxisd(sec.phi, Vec3::UnitZ()));
-    // Re-orthonormalise so long chains do not drift (§1).
-    const Eigen::HouseholderQR<Mat3> qr(F.linear());
-    Mat3 Q = qr.householderQ();
-    const Mat3 Rr = qr.matrixQR().triangularView<Eigen::Upper>();
-    for (int k = 0; k < 3; ++k)
-      if (Rr(k, k) < 0) Q.col(k) = -Q.col(k);
+    // Re-orthonormalise so long chains do not drift (§1): the Q of F = QR with R's diagonal
+    // positive, which is unique, by modified Gram–Schmidt (a Householder QR gives the same Q up to
+    // rounding at a tenth of the cost; F is orthonormal to rounding, so nothing is ill-conditioned).
+    Mat3 Q = F.linear();
+    Q.col(0).normalize();
+    Q.col(1) -= Q.col(0).dot(Q.col(1)) * Q.col(0);
+    Q.col(1).normalize();
+    Q.col(2) -= Q.col(0).dot(Q.col(2)) * Q.col(0);
+    Q.col(2) -= Q.col(1).dot(Q.col(2)) * Q.col(1);
+    Q.col(2).normalize();
     F.linear() = Q;
     frames.start.push_back(F);
     G = F * arc_transform(sec.kappa, sec.s);
     frames.tip.push_back(G);
   }
-  return frames;
 }
 
 Vec3 backbone_point(const Frame& F, double kappa, double sigma) {

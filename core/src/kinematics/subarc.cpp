@@ -19,11 +19,13 @@ int subarc_count(double kappa, double s) {
   return std::max(1, static_cast<int>(pieces));
 }
 
-SubArc make_subarc(const Frame& F, double kappa, double len, int j) {
+namespace {
+
+// Sub-arc j from its end frames f0 = F·A(κ, jℓ) and f1 = F·A(κ, (j+1)ℓ).
+SubArc subarc_between(const Frame& f0, const Frame& f1, double kappa, double len, int j) {
   const double half = 0.5 * kappa * len;  // θℓ/2, |θℓ/2| ≤ π/4
   SubArc a;
-  a.f0 = F * arc_transform(kappa, j * len);
-  const Frame f1 = F * arc_transform(kappa, (j + 1) * len);
+  a.f0 = f0;
   a.B0 = a.f0.translation();
   a.B2 = f1.translation();
   a.t0 = a.f0.linear().col(2);
@@ -36,10 +38,21 @@ SubArc make_subarc(const Frame& F, double kappa, double len, int j) {
   return a;
 }
 
+}  // namespace
+
+SubArc make_subarc(const Frame& F, double kappa, double len, int j) {
+  return subarc_between(F * arc_transform(kappa, j * len), F * arc_transform(kappa, (j + 1) * len), kappa, len, j);
+}
+
 void append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out) {
   const int m = subarc_count(sec.kappa, sec.s);
+  const double len = sec.s / m;
+  // Sub-arc j's end frame is sub-arc j+1's start frame (the same product): computed once.
+  Frame f0 = F * arc_transform(sec.kappa, 0 * len);
   for (int j = 0; j < m; ++j) {
-    SubArc a = make_subarc(F, sec.kappa, sec.s / m, j);
+    const Frame f1 = F * arc_transform(sec.kappa, (j + 1) * len);
+    SubArc a = subarc_between(f0, f1, sec.kappa, len, j);
+    f0 = f1;
     a.w = sec.w;
     a.section = section_index;
     a.count = m;

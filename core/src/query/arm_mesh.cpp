@@ -22,6 +22,7 @@
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/mesh/topology.h"
 #include "cdecom/query/point_in_mesh.h"
+#include "surface_search.h"
 
 namespace cdecom {
 
@@ -47,7 +48,11 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
   out.pieces.clear();
   out.capsules.clear();
   out.arc_spheres.clear();
-  const ArmFrames frames = forward_kinematics(arm);
+  thread_local std::vector<PieceShape> shapes;  // per section: its sub-arcs share κ and ℓ
+  shapes.clear();
+  // Frames and piece shapes live in thread-local scratch: no allocation per configuration once warm.
+  thread_local ArmFrames frames;
+  forward_kinematics(arm, frames);
   double max_w = 0, length = 0;
   for (std::size_t i = 0; i < arm.sections.size(); ++i) {
     const Section& sec = arm.sections[i];
@@ -55,6 +60,7 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
     d.first_arc = static_cast<int>(out.arcs.size());
     append_subarcs(frames.start[i], sec, static_cast<int>(i), out.arcs);
     d.arc_count = static_cast<int>(out.arcs.size()) - d.first_arc;
+    shapes.push_back(piece_shape(sec.kappa, out.arcs.back().len, PreparedArm::kPiecesPerArc));
     d.w = sec.w;
     d.backbone_box = section_backbone_box(frames.start[i], sec);
     d.start = start_disc(out.arcs[d.first_arc]);
@@ -70,7 +76,7 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
     out.arc_spheres[a] = subarc_sphere(out.arcs[a]);
     // Piece spheres from the capsules' chords (one backbone evaluation per piece boundary).
     Capsule* caps_a = &out.capsules[a * PreparedArm::kPiecesPerArc];
-    subarc_piece_capsules(out.arcs[a], PreparedArm::kPiecesPerArc, caps_a);
+    subarc_piece_capsules(out.arcs[a], shapes[static_cast<std::size_t>(out.arcs[a].section)], caps_a);
     for (int k = 0; k < PreparedArm::kPiecesPerArc; ++k) {
       Sphere& sp = out.pieces[a * PreparedArm::kPiecesPerArc + static_cast<std::size_t>(k)];
       sp.centre = 0.5 * (caps_a[k].a + caps_a[k].b);
@@ -136,11 +142,14 @@ bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound) {
   return false;
 }
 
-// dist(Γ, T ∩ W) for sub-arc `arc` (§4.4), +inf when T misses the wedge; closest pair out.
-double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double eps, Vec3& pa, Vec3& pt) {
+// dist(Γ, T ∩ W) for sub-arc `arc` (§4.4), +inf when T misses the wedge; closest pair out. Only
+// distances ≤ upper matter (the kernel's cut): above it the value is only known to exceed upper;
+// with first_below, any pair ≤ upper ends the search (a boolean needs no minimum).
+double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double eps, double upper, bool first_below,
+                        Vec3& pa, Vec3& pt) {
   if (side == WedgeSide::outside) return kInf;
   if (side == WedgeSide::inside) {
-    const SubArcTriangleResult r = distance_subarc_triangle(arc, v[0], v[1], v[2]);
+    const SubArcTriangleResult r = distance_subarc_triangle(arc, v[0], v[1], v[2], upper, first_below);
     pa = r.on_arc, pt = r.on_triangle;
     return r.distance;
   }
@@ -153,12 +162,14 @@ double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double
   }
   double best = kInf;
   auto take = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
-    const SubArcTriangleResult r = distance_subarc_triangle(arc, a, b, c);
+    // The cut tightens to the best so far: a later piece only matters if it is nearer.
+    const SubArcTriangleResult r = distance_subarc_triangle(arc, a, b, c, std::min(upper, best), first_below);
     if (r.distance < best) best = r.distance, pa = r.on_arc, pt = r.on_triangle;
   };
   // A segment becomes a zero-area triangle without a zero-length edge (§4.3 degenerate path).
   if (poly.n == 2) take(poly.v[0], 0.5 * (poly.v[0] + poly.v[1]), poly.v[1]);
-  for (int k = 1; k + 1 < poly.n && best > 0; ++k) take(poly.v[0], poly.v[k], poly.v[k + 1]);
+  for (int k = 1; k + 1 < poly.n && best > 0 && !(first_below && best <= upper); ++k)
+    take(poly.v[0], poly.v[k], poly.v[k + 1]);
   return best;
 }
 
@@ -173,16 +184,12 @@ bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s,
     if (side == WedgeSide::outside) continue;
     if (cull && !arc_may_beat(arm, a, t, std::nextafter(reach, kInf))) continue;
     Vec3 pa, pt;
-    if (clipped_distance(arc, t.v, side, eps, pa, pt) <= reach) return true;
+    if (clipped_distance(arc, t.v, side, eps, reach, true, pa, pt) <= reach) return true;
   }
   return false;
 }
 
-struct Best {
-  double clearance = kInf;
-  int section = -1, triangle = -1;
-  Vec3 on_arm = Vec3::Zero(), on_object = Vec3::Zero();
-};
+using Best = detail::SurfaceBest;
 
 // Offer a backbone pair at backbone distance d for a section of radius w.
 void offer_tube(Best& best, double d, double w, const Vec3& pa, const Vec3& pt, int section, int triangle) {
@@ -203,7 +210,10 @@ void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps,
     if (side == WedgeSide::outside) continue;
     if (cull && !arc_may_beat(arm, a, t, best.clearance + s.w)) continue;
     Vec3 pa, pt;
-    const double d = clipped_distance(arc, t.v, side, eps, pa, pt);
+    // Only d with max(0, d − w) < best.clearance can be offered; the cut sits a little above
+    // best + w so that rounding in that sum never hides one.
+    const double upper = std::nextafter((best.clearance + s.w) * (1 + 1e-15), kInf);
+    const double d = clipped_distance(arc, t.v, side, eps, upper, false, pa, pt);
     if (d < kInf) offer_tube(best, d, s.w, pa, pt, si, t.index);
   }
   if (!flat) return;
@@ -258,13 +268,19 @@ double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, 
   return lb;
 }
 
+}  // namespace
+
+namespace detail {
+
 bool inside_closed(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
   if (!object.closed || !options.containment) return false;
   return options.traversal == Traversal::bvh ? point_in_closed_mesh(arm.base_point, object.bvh)
                                              : point_in_closed_mesh(arm.base_point, object.mesh);
 }
 
-}  // namespace
+}  // namespace detail
+
+using detail::inside_closed;
 
 bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
   const double eps = contact_tolerance(arm, object);
@@ -324,23 +340,19 @@ bool collide(const Arm& arm, CapModel caps, const ExactObject& object, const Que
   return collide(prepared, object, options);
 }
 
-ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
-  ArmMeshDistance out;
-  // Containment first: it is cheap (a ray, or nothing when p_0 is outside the object's box) and
-  // spares the surface search, which would only find the nearest face from inside.
-  if (inside_closed(arm, object, options)) {
-    out.collision = true;
-    out.distance = 0;
-    out.section = 0;
-    out.on_arm = out.on_object = arm.base_point;
-    return out;
-  }
+namespace detail {
+
+SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options,
+                           double start, bool stop_below_start) {
   const double eps = contact_tolerance(arm, object);
   Best best;
+  best.clearance = start;
+  // Running: neither a contact (≤ ε) nor, when asked, a clearance below the start was found.
+  const auto running = [&]() { return best.clearance > eps && !(stop_below_start && best.clearance < start); };
   const int nsec = static_cast<int>(arm.sections.size());
   if (options.traversal == Traversal::brute_force) {
     const TriangleMesh& m = object.mesh;
-    for (std::size_t ti = 0; ti < m.triangles.size() && best.clearance > eps; ++ti) {
+    for (std::size_t ti = 0; ti < m.triangles.size() && running(); ++ti) {
       const auto& tr = m.triangles[ti];
       const Vec3 v[3] = {m.vertices[tr[0]], m.vertices[tr[1]], m.vertices[tr[2]]};
       const Tri t = make_tri(v, static_cast<int>(ti));
@@ -354,7 +366,7 @@ ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, cons
     heap.clear();
     const auto cmp = std::greater<std::pair<double, int>>();
     heap.emplace_back(node_lower_bound(arm, nodes[0].lo, nodes[0].hi, kInf), 0);
-    while (!heap.empty() && best.clearance > eps) {
+    while (!heap.empty() && running()) {
       std::pop_heap(heap.begin(), heap.end(), cmp);
       const auto [lb, ni] = heap.back();
       heap.pop_back();
@@ -370,7 +382,7 @@ ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, cons
         }
         continue;
       }
-      for (int k = node.first; k < node.first + node.count && best.clearance > eps; ++k) {
+      for (int k = node.first; k < node.first + node.count && running(); ++k) {
         const Tri t = make_tri(bvh.corners(static_cast<std::size_t>(k)), bvh.original_index(static_cast<std::size_t>(k)));
         for (int si = 0; si < nsec; ++si) {
           const auto& s = arm.sections[si];
@@ -383,6 +395,24 @@ ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, cons
     }
   }
 
+  return best;
+}
+
+}  // namespace detail
+
+ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
+  ArmMeshDistance out;
+  // Containment first: it is cheap (a ray, or nothing when p_0 is outside the object's box) and
+  // spares the surface search, which would only find the nearest face from inside.
+  if (inside_closed(arm, object, options)) {
+    out.collision = true;
+    out.distance = 0;
+    out.section = 0;
+    out.on_arm = out.on_object = arm.base_point;
+    return out;
+  }
+  const double eps = contact_tolerance(arm, object);
+  const Best best = detail::surface_search(arm, object, options, kInf, false);
   if (best.clearance <= eps) {
     out.collision = true;
     out.distance = 0;

@@ -27,8 +27,21 @@ struct Capsule {
   double radius = 0;
 };
 
-// Chord capsules of `pieces` equal arc-length pieces of the sub-arc (same pieces as the spheres).
+// Chord capsules of `pieces` (1 to PieceShape::kMaxPieces; more throws std::invalid_argument) equal
+// arc-length pieces of the sub-arc (same pieces as the spheres).
 void subarc_piece_capsules(const SubArc& arc, int pieces, Capsule* out);
+
+// What the piece capsules of a sub-arc share with every sub-arc of the same (κ, ℓ), i.e. all
+// sub-arcs of one section: the in-frame offsets of the interior piece boundaries and the sagitta.
+// Computing it once per section gives bit-identical capsules with a fraction of the trigonometry.
+struct PieceShape {
+  static constexpr int kMaxPieces = 64;
+  int pieces = 1;
+  double step = 0, sag = 0;
+  double x[kMaxPieces] = {}, z[kMaxPieces] = {};  // arc_offset(κ, (k+1)·step), k < pieces − 1
+};
+PieceShape piece_shape(double kappa, double len, int pieces);  // pieces clamped to [1, kMaxPieces]
+void subarc_piece_capsules(const SubArc& arc, const PieceShape& shape, Capsule* out);
 
 // Exact AABB of the backbone of a section with start frame F (extremes at the ends and where a
 // tangent component vanishes, §4.5). Inflating by w gives the exact AABB of the round solid and

@@ -21,4 +21,13 @@ struct SubArcTriangleResult {
 SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0, const Vec3& v1,
                                               const Vec3& v2);
 
+// The same when only distances ≤ `upper` matter (the caller's bound: w + ε for a boolean, the best
+// clearance so far + w for a distance). Candidates whose lower bound exceeds `upper` are skipped.
+// If the distance d is ≤ upper: with first_below false the result is exactly the one above (same
+// candidates, same order); with first_below true it is some candidate pair at distance ≤ upper,
+// returned as soon as one is found. If d > upper: the result's distance is > upper (+inf when no
+// candidate was evaluated below the cut; the pair is then unset).
+SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0, const Vec3& v1, const Vec3& v2,
+                                              double upper, bool first_below);
+
 }  // namespace cdecom

@@ -26,6 +26,8 @@ struct ArmFrames {
 };
 
 ArmFrames forward_kinematics(const Arm& arm);
+// The same into `frames`, reusing its storage (no allocation once it has held as many sections).
+void forward_kinematics(const Arm& arm, ArmFrames& frames);
 
 // Backbone point P_i(sigma) and unit tangent T_i(sigma) of a section whose start frame is F.
 Vec3 backbone_point(const Frame& F, double kappa, double sigma);
