@@ -7,7 +7,8 @@
 // Instruction counts repeat exactly, unlike times on a shared machine. Prints the queries' checksum,
 // then "instrumented" when built with valgrind's header (else the kernel calls include the setup).
 //   core_counts SCENE QUERY CAPS TRAVERSAL N
-//     SCENE teapot|bunny|sphere|bunny-69k; QUERY collide|collide_query|distance|clearance|kernel;
+//     SCENE teapot|bunny|sphere|bunny-69k|sphere-N|sections-S (benchmarks/exact_fixture.h);
+//     QUERY prepare|collide|collide_query|distance|clearance|kernel;
 //     CAPS flat|round; TRAVERSAL bvh|nobvh; N queries (configurations 0..N-1 of bench_exact's 2,000)
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +30,7 @@ using namespace cdecom;
 
 namespace core_counts {
 
-enum class Query { collide, collide_query, distance, clearance, kernel };
+enum class Query { prepare, collide, collide_query, distance, clearance, kernel };
 
 struct Job {
   const bench::ExactFixture* f = nullptr;
@@ -60,6 +61,10 @@ extern "C" __attribute__((noinline)) double cdecom_measured_queries(const Job* j
   for (int k = 0; k < job->n; ++k) {
     const std::size_t i = static_cast<std::size_t>(k) % f.arms.size();
     switch (job->query) {
+      case Query::prepare:  // prepare_arm alone: validation, kinematics, bounds
+        prepare_arm(f.arms[i], job->caps, scratch);
+        sum += scratch.scale;
+        break;
       case Query::collide:  // single-shot: prepare_arm + collide, as bench_exact's single_shot
         prepare_arm(f.arms[i], job->caps, scratch);
         sum += collide(scratch, f.object, job->options);
@@ -84,12 +89,13 @@ extern "C" __attribute__((noinline)) double cdecom_measured_queries(const Job* j
 
 int main(int argc, char** argv) {
   if (argc != 6) {
-    std::fprintf(stderr, "usage: core_counts SCENE collide|collide_query|distance|clearance|kernel flat|round bvh|nobvh N\n");
+    std::fprintf(stderr, "usage: core_counts SCENE prepare|collide|collide_query|distance|clearance|kernel flat|round bvh|nobvh N\n");
     return 2;
   }
   Job job;
   const std::string q = argv[2], caps = argv[3], tr = argv[4];
-  if (q == "collide") job.query = Query::collide;
+  if (q == "prepare") job.query = Query::prepare;
+  else if (q == "collide") job.query = Query::collide;
   else if (q == "collide_query") job.query = Query::collide_query;
   else if (q == "distance") job.query = Query::distance;
   else if (q == "clearance") job.query = Query::clearance;

@@ -3,6 +3,7 @@
 // object and 2,000 seeded random configurations (seed 2012), prepared with flat and round caps; and
 // the kernel's 4,096 seeded (sub-arc, triangle) pairs near the arc. One definition, so the timings
 // and the callgrind instruction counts measure the same queries.
+#include <algorithm>
 #include <array>
 #include <map>
 #include <random>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "cdecom/io/random_configurations.h"
+#include "cdecom/mesh/procedural.h"
 #include "cdecom/io/scene.h"
 #include "cdecom/kinematics/subarc.h"
 #include "cdecom/query/arm_mesh.h"
@@ -25,8 +27,27 @@ struct ExactFixture {
   double colliding_fraction = 0;
 };
 
-// "teapot", "bunny", "sphere" (datasets/scenes), or "bunny-69k": the 69,666-triangle bunny posed
-// onto the bunny scene, with the bunny scene's arm and configurations.
+// An S-section arm for the sections scaling: the OctArm's total length (about 0.6–1.05 m) split
+// into S sections tapering from 4.5 to 2.5 cm radius, curvature up to 8/m (the OctArm first
+// section's), so the whole arm bends alike for every S.
+inline ArmDescription sections_arm(int s) {
+  ArmDescription d;
+  d.name = "sections-" + std::to_string(s);
+  for (int i = 0; i < s; ++i) {
+    SectionShape sh;
+    sh.radius = s == 1 ? 0.045 : 0.045 - 0.02 * i / (s - 1);
+    sh.length_min = 0.6 / s;
+    sh.length_max = 1.05 / s;
+    sh.curvature_max = std::min(8.0, 0.9 / sh.radius);
+    d.sections.push_back(sh);
+  }
+  return d;
+}
+
+// "teapot", "bunny", "sphere" (datasets/scenes); "bunny-69k": the 69,666-triangle bunny posed onto
+// the bunny scene, with the bunny scene's arm and configurations; "sphere-N": the sphere scene's
+// sphere (centre (0, 0, 0.41), radius 0.18) with N triangles; "sections-S": the sphere scene with
+// S-section arms (sections_arm). The last two are the scaling runs (scripts/make_core_scaling.py).
 inline const ExactFixture& exact_fixture(const std::string& name) {
   static std::map<std::string, ExactFixture> cache;
   auto it = cache.find(name);
@@ -35,6 +56,13 @@ inline const ExactFixture& exact_fixture(const std::string& name) {
   if (name == "bunny-69k") {
     f.scene = harness::scene("bunny");
     f.object = prepare_object(harness::bunny69k_like_scene());
+  } else if (name.rfind("sphere-", 0) == 0) {
+    f.scene = harness::scene("sphere");
+    f.object = prepare_object(make_sphere_with_triangles(Vec3(0, 0, 0.41), 0.18, std::stoi(name.substr(7))));
+  } else if (name.rfind("sections-", 0) == 0) {
+    f.scene = harness::scene("sphere");
+    f.scene.arm = sections_arm(std::stoi(name.substr(9)));
+    f.object = prepare_object(f.scene.object);
   } else {
     f.scene = harness::scene(name);
     f.object = prepare_object(f.scene.object);

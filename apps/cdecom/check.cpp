@@ -44,8 +44,9 @@ int check(int argc, char** argv) {
     // method has one), i.e. the single-shot cost a planner pays per configuration.
     const auto t0 = Clock::now();
     method->set_configuration(a);
-    const bool hit = method->collide();
-    const std::optional<double> d = method->distance();
+    const Method::Answer answer = method->collide_and_distance();
+    const bool hit = answer.collision;
+    const std::optional<double>& d = answer.distance;
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     std::snprintf(buf, sizeof buf, "%zu,%d,", k + 1, hit ? 1 : 0);
     out << buf;

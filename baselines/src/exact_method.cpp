@@ -19,6 +19,16 @@ bool ExactMethod::collide() { return cdecom::collide(arm_, object_, options_); }
 
 std::optional<double> ExactMethod::distance() { return cdecom::distance(arm_, object_, options_).distance; }
 
+// distance() reports collision exactly when collide() does (same per-pair tests and ε rule, §4.3;
+// tests/core/test_arm_mesh and tests/baselines/test_collide_and_distance check it).
+Method::Answer ExactMethod::collide_and_distance() {
+  const ArmMeshDistance d = cdecom::distance(arm_, object_, options_);
+  Answer a;
+  a.collision = d.collision;
+  a.distance = d.distance;
+  return a;
+}
+
 std::size_t ExactMethod::model_bytes() const { return arm_.bytes(); }
 
 std::size_t ExactMethod::object_bytes() const { return object_.bytes(); }

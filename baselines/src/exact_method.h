@@ -12,6 +12,7 @@ class ExactMethod final : public Method {
   void set_configuration(const Arm& arm) override;
   bool collide() override;
   std::optional<double> distance() override;
+  Answer collide_and_distance() override;  // one distance() query: its collision is collide()'s
   std::size_t model_bytes() const override;
   std::size_t object_bytes() const override;
 

@@ -6,3 +6,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/ode.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cgal_points.cmake OPTIONAL)
 # Behaviour every baseline shares, run for each of them.
 cdecom_add_test(test_every_baseline SOURCES test_every_baseline.cpp LIBS cdecom::methods)
+cdecom_add_test(test_collide_and_distance SOURCES test_collide_and_distance.cpp LIBS cdecom::methods)

@@ -28,6 +28,19 @@ class Method {
   virtual bool collide() = 0;
   // Separation (0 when colliding) where the method has one.
   virtual std::optional<double> distance() = 0;
+  // Both answers for the current configuration, as collide() and distance() give them; a method
+  // whose distance already decides the collision answers with one query (exact: `cdecom check`
+  // runs the search once instead of collide then distance).
+  struct Answer {
+    bool collision = false;
+    std::optional<double> distance;
+  };
+  virtual Answer collide_and_distance() {
+    Answer a;
+    a.collision = collide();
+    a.distance = distance();
+    return a;
+  }
   virtual std::size_t model_bytes() const = 0;   // what it stores of the arm configuration
   virtual std::size_t object_bytes() const = 0;  // what it stores of the object
 };
