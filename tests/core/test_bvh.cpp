@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
 #include "cdecom/bvh/arm_bounds.h"
 #include "cdecom/bvh/object_bvh.h"
+#include "cdecom/kinematics/forward.h"
 #include "cdecom/distance/point_solid.h"
 #include "cdecom/distance/point_triangle.h"
 #include "cdecom/distance/segment_triangle.h"
@@ -108,6 +110,29 @@ TEST(ArmBounds, TubeBoxIsTightAndSpheresEnclosePieces) {
         const Sphere& s = pieces[std::min(3, static_cast<int>(4 * sigma / a.len))];
         EXPECT_LE((p - s.centre).norm(), s.radius + slack);
       }
+    }
+  }
+}
+
+TEST(ArmBounds, PieceShapeRecurrenceStaysFarWithinItsSlack) {
+  // piece_shape's boundaries come from a rotation recurrence: against the direct arc_offset they
+  // must err by far less than the slack added to every radius built from them (a twentieth here),
+  // for every piece count up to the maximum, straight, tiny and quarter-turn bends.
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double half_pi = 2 * std::atan(1.0);
+  for (int c = 0; c < cases(3000); ++c) {
+    const double len = 0.01 + 0.6 * u(rng);
+    const double pick = u(rng);
+    const double kappa = pick < 0.1 ? 0.0 : pick < 0.2 ? (u(rng) - 0.5) * 1e-9 : (2 * u(rng) - 1) * half_pi / len;
+    const int pieces = std::array<int, 5>{1, 2, 8, 17, PieceShape::kMaxPieces}[c % 5];
+    const PieceShape shape = piece_shape(kappa, len, pieces);
+    ASSERT_EQ(shape.pieces, pieces);
+    EXPECT_GT(shape.slack, 0);
+    for (int k = 0; k + 1 < pieces; ++k) {
+      const Vec3 exact = arc_offset(kappa, (k + 1) * shape.step);
+      EXPECT_LE(std::abs(shape.x[k] - exact.x()), 0.05 * shape.slack) << "case " << c << " k " << k;
+      EXPECT_LE(std::abs(shape.z[k] - exact.z()), 0.05 * shape.slack) << "case " << c << " k " << k;
     }
   }
 }

@@ -34,6 +34,15 @@ void subarc_piece_spheres(const SubArc& arc, int pieces, Sphere* out) {
   }
 }
 
+namespace {
+
+inline void sincos_of(double t, double& s, double& c) {
+  s = std::sin(t);
+  c = std::cos(t);
+}
+
+}  // namespace
+
 PieceShape piece_shape(double kappa, double len, int pieces) {
   PieceShape p;
   p.pieces = std::clamp(pieces, 1, PieceShape::kMaxPieces);
@@ -41,10 +50,24 @@ PieceShape piece_shape(double kappa, double len, int pieces) {
   // Sagitta (1 − cos(κL/2))/|κ| = (L/2)|sin(κL/4)| sinc(κL/4): no cancellation, no 1/κ.
   const double q = 0.25 * kappa * p.step;
   p.sag = 0.5 * p.step * std::abs(std::sin(q)) * sinc(q);
+  // Boundary k+1 = boundary k + the first piece's offset turned by the tangent angle kκ·step (the
+  // backbone is a rotated copy of itself): one arc_offset and one sincos instead of two sines per
+  // boundary. The rotation recurrence errs by O(k) ulp per step, the offsets by about 1.5·10⁻¹⁴ ℓ
+  // at 64 pieces (tests/core/test_bvh); `slack` = 10⁻¹² ℓ, added to every radius built from them,
+  // covers that more than sixty times over.
+  const Vec3 c = arc_offset(kappa, p.step);
+  double sd = 0, cd = 1;
+  sincos_of(kappa * p.step, sd, cd);
+  double ck = 1, sk = 0, x = 0, z = 0;
   for (int k = 0; k + 1 < p.pieces; ++k) {
-    const Vec3 off = arc_offset(kappa, (k + 1) * p.step);
-    p.x[k] = off.x(), p.z[k] = off.z();
+    x += ck * c.x() - sk * c.z();
+    z += sk * c.x() + ck * c.z();
+    p.x[k] = x, p.z[k] = z;
+    const double cn = ck * cd - sk * sd;
+    sk = sk * cd + ck * sd;
+    ck = cn;
   }
+  p.slack = 1e-12 * len;
   return p;
 }
 
@@ -57,7 +80,7 @@ void subarc_piece_capsules(const SubArc& arc, const PieceShape& shape, Capsule* 
     const Vec3 b = k + 1 == n ? arc.B2 : Vec3(o + shape.x[k] * x + shape.z[k] * z);
     out[k].a = a;
     out[k].b = b;
-    out[k].radius = shape.sag * (1 + 1e-12) + 1e-15 * (a.cwiseAbs().maxCoeff() + shape.step);
+    out[k].radius = shape.sag * (1 + 1e-12) + 1e-15 * (a.cwiseAbs().maxCoeff() + shape.step) + shape.slack;
     a = b;
   }
 }

@@ -76,11 +76,13 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
     out.arc_spheres[a] = subarc_sphere(out.arcs[a]);
     // Piece spheres from the capsules' chords (one backbone evaluation per piece boundary).
     Capsule* caps_a = &out.capsules[a * PreparedArm::kPiecesPerArc];
-    subarc_piece_capsules(out.arcs[a], shapes[static_cast<std::size_t>(out.arcs[a].section)], caps_a);
+    const PieceShape& shape = shapes[static_cast<std::size_t>(out.arcs[a].section)];
+    subarc_piece_capsules(out.arcs[a], shape, caps_a);
     for (int k = 0; k < PreparedArm::kPiecesPerArc; ++k) {
       Sphere& sp = out.pieces[a * PreparedArm::kPiecesPerArc + static_cast<std::size_t>(k)];
       sp.centre = 0.5 * (caps_a[k].a + caps_a[k].b);
-      sp.radius = 0.5 * (caps_a[k].b - caps_a[k].a).norm() * (1 + 1e-15) + 1e-15 * sp.centre.cwiseAbs().maxCoeff();
+      sp.radius = 0.5 * (caps_a[k].b - caps_a[k].a).norm() * (1 + 1e-15) + 1e-15 * sp.centre.cwiseAbs().maxCoeff() +
+                  shape.slack;  // the boundaries' recurrence error (PieceShape)
     }
   }
   out.base_point = arm.base.translation();

@@ -32,12 +32,14 @@ struct Capsule {
 void subarc_piece_capsules(const SubArc& arc, int pieces, Capsule* out);
 
 // What the piece capsules of a sub-arc share with every sub-arc of the same (κ, ℓ), i.e. all
-// sub-arcs of one section: the in-frame offsets of the interior piece boundaries and the sagitta.
-// Computing it once per section gives bit-identical capsules with a fraction of the trigonometry.
+// sub-arcs of one section: the in-frame offsets of the interior piece boundaries (by a rotation
+// recurrence, off the backbone by under 10⁻¹³ ℓ) and the sagitta; `slack` (10⁻¹² ℓ) bounds that
+// error many times over and is added to every capsule radius, and must be added to any sphere built
+// from the same boundaries.
 struct PieceShape {
   static constexpr int kMaxPieces = 64;
   int pieces = 1;
-  double step = 0, sag = 0;
+  double step = 0, sag = 0, slack = 0;
   double x[kMaxPieces] = {}, z[kMaxPieces] = {};  // arc_offset(κ, (k+1)·step), k < pieces − 1
 };
 PieceShape piece_shape(double kappa, double len, int pieces);  // pieces clamped to [1, kMaxPieces]
