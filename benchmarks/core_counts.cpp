@@ -8,7 +8,8 @@
 // then "instrumented" when built with valgrind's header (else the kernel calls include the setup).
 //   core_counts SCENE QUERY CAPS TRAVERSAL N
 //     SCENE teapot|bunny|sphere|bunny-69k|sphere-N|sections-S (benchmarks/exact_fixture.h);
-//     QUERY prepare|collide|collide_query|distance|clearance|kernel;
+//     QUERY prepare|collide|collide_query|distance|clearance|motion|motion_hint|kernel (motion: distance
+//     along 20-step interpolations between consecutive configurations; motion_hint: seeded, distance_hint.h);
 //     CAPS flat|round; TRAVERSAL bvh|nobvh; N queries (configurations 0..N-1 of bench_exact's 2,000)
 #include <cstdio>
 #include <cstdlib>
@@ -24,13 +25,14 @@
 #include "cdecom/distance/subarc_triangle.h"
 #include "cdecom/error.h"
 #include "cdecom/query/clearance_above.h"
+#include "cdecom/query/distance_hint.h"
 #include "exact_fixture.h"
 
 using namespace cdecom;
 
 namespace core_counts {
 
-enum class Query { prepare, collide, collide_query, distance, clearance, kernel };
+enum class Query { prepare, collide, collide_query, distance, clearance, motion, motion_hint, kernel };
 
 struct Job {
   const bench::ExactFixture* f = nullptr;
@@ -58,6 +60,7 @@ extern "C" __attribute__((noinline)) double cdecom_measured_queries(const Job* j
   const bench::ExactFixture& f = *job->f;
   const int c = job->caps == CapModel::flat ? 0 : 1;
   PreparedArm scratch;
+  int hint = -1;
   for (int k = 0; k < job->n; ++k) {
     const std::size_t i = static_cast<std::size_t>(k) % f.arms.size();
     switch (job->query) {
@@ -80,6 +83,25 @@ extern "C" __attribute__((noinline)) double cdecom_measured_queries(const Job* j
         prepare_arm(f.arms[i], job->caps, scratch);
         sum += clearance_above(scratch, f.object, 0.01, job->options);
         break;
+      case Query::motion:       // distance along a motion: 20 steps from configuration j to j + 1
+      case Query::motion_hint:  // the same, each query seeded with the previous witness triangle
+      {
+        const std::size_t j = (static_cast<std::size_t>(k) / 20) % (f.arms.size() - 1);
+        const double u = (k % 20) / 20.0;
+        Arm a = f.arms[j];
+        for (std::size_t q = 0; q < a.sections.size(); ++q) {
+          const Section& b = f.arms[j + 1].sections[q];
+          a.sections[q].kappa += u * (b.kappa - a.sections[q].kappa);
+          a.sections[q].s += u * (b.s - a.sections[q].s);
+          a.sections[q].phi += u * (b.phi - a.sections[q].phi);
+        }
+        prepare_arm(a, job->caps, scratch);
+        const ArmMeshDistance d = job->query == Query::motion ? distance(scratch, f.object, job->options)
+                                                              : distance_from_hint(scratch, f.object, hint, job->options);
+        hint = d.triangle;
+        sum += d.distance;
+        break;
+      }
       case Query::kernel:
         break;
     }
@@ -89,7 +111,7 @@ extern "C" __attribute__((noinline)) double cdecom_measured_queries(const Job* j
 
 int main(int argc, char** argv) {
   if (argc != 6) {
-    std::fprintf(stderr, "usage: core_counts SCENE prepare|collide|collide_query|distance|clearance|kernel flat|round bvh|nobvh N\n");
+    std::fprintf(stderr, "usage: core_counts SCENE prepare|collide|collide_query|distance|clearance|motion|motion_hint|kernel flat|round bvh|nobvh N\n");
     return 2;
   }
   Job job;
@@ -99,6 +121,8 @@ int main(int argc, char** argv) {
   else if (q == "collide_query") job.query = Query::collide_query;
   else if (q == "distance") job.query = Query::distance;
   else if (q == "clearance") job.query = Query::clearance;
+  else if (q == "motion") job.query = Query::motion;
+  else if (q == "motion_hint") job.query = Query::motion_hint;
   else if (q == "kernel") job.query = Query::kernel;
   else {
     std::fprintf(stderr, "core_counts: unknown query '%s'\n", argv[2]);

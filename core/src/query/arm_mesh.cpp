@@ -345,13 +345,21 @@ bool collide(const Arm& arm, CapModel caps, const ExactObject& object, const Que
 namespace detail {
 
 SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options,
-                           double start, bool stop_below_start) {
+                           double start, bool stop_below_start, int seed_triangle) {
   const double eps = contact_tolerance(arm, object);
   Best best;
   best.clearance = start;
   // Running: neither a contact (≤ ε) nor, when asked, a clearance below the start was found.
   const auto running = [&]() { return best.clearance > eps && !(stop_below_start && best.clearance < start); };
   const int nsec = static_cast<int>(arm.sections.size());
+  // Temporal coherence: the seed's clearance is a real candidate, so starting from it only tightens
+  // the pruning; the search below still finds the minimum (equal value; among ties the pair may differ).
+  if (seed_triangle >= 0 && static_cast<std::size_t>(seed_triangle) < object.mesh.triangles.size()) {
+    const auto& tr = object.mesh.triangles[static_cast<std::size_t>(seed_triangle)];
+    const Vec3 v[3] = {object.mesh.vertices[tr[0]], object.mesh.vertices[tr[1]], object.mesh.vertices[tr[2]]};
+    const Tri t = make_tri(v, seed_triangle);
+    for (int si = 0; si < nsec && running(); ++si) section_clearance(arm, si, t, eps, true, best);
+  }
   if (options.traversal == Traversal::brute_force) {
     const TriangleMesh& m = object.mesh;
     for (std::size_t ti = 0; ti < m.triangles.size() && running(); ++ti) {
@@ -402,7 +410,10 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
 
 }  // namespace detail
 
-ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
+namespace detail {
+
+ArmMeshDistance distance_search(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options,
+                                int seed_triangle) {
   ArmMeshDistance out;
   // Containment first: it is cheap (a ray, or nothing when p_0 is outside the object's box) and
   // spares the surface search, which would only find the nearest face from inside.
@@ -414,7 +425,7 @@ ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, cons
     return out;
   }
   const double eps = contact_tolerance(arm, object);
-  const Best best = detail::surface_search(arm, object, options, kInf, false);
+  const Best best = surface_search(arm, object, options, kInf, false, seed_triangle);
   if (best.clearance <= eps) {
     out.collision = true;
     out.distance = 0;
@@ -426,6 +437,12 @@ ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, cons
   out.section = best.section, out.triangle = best.triangle;
   out.on_arm = best.on_arm, out.on_object = best.on_object;
   return out;
+}
+
+}  // namespace detail
+
+ArmMeshDistance distance(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
+  return detail::distance_search(arm, object, options, -1);
 }
 
 ArmMeshDistance distance(const Arm& arm, CapModel caps, const ExactObject& object, const QueryOptions& options) {

@@ -17,8 +17,13 @@ struct SurfaceBest {
 // best-first over the object tree, pruning every node and pair whose lower bound is ≥ the best so
 // far. Stops at a contact (≤ ε = contact_tolerance); with stop_below_start also at the first pair
 // found below `start`, which then need not be the smallest. Surfaces only (no containment).
+// seed_triangle (an index into object.mesh.triangles, or −1) is evaluated first (temporal coherence).
 SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options,
-                           double start, bool stop_below_start);
+                           double start, bool stop_below_start, int seed_triangle = -1);
+
+// distance() with an optional seed triangle: containment, the surface search, the ε rule.
+ArmMeshDistance distance_search(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options,
+                                int seed_triangle);
 
 // For a closed object with options.containment: is the arm's base point inside it (§5)?
 bool inside_closed(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options);
