@@ -63,10 +63,6 @@ double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0, const Vec3& v1,
-                                              const Vec3& v2) {
-  return distance_subarc_triangle(arc, v0, v1, v2, std::numeric_limits<double>::infinity(), false);
-}
 
 SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0, const Vec3& v1, const Vec3& v2,
                                               double upper, bool first_below) {
@@ -77,8 +73,10 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
 
   // Starting from just above the cut, every candidate ≤ upper is still offered in order, so the
   // minimum (when ≤ upper) and its tie-break are unchanged; larger ones are only skipped earlier.
+  // (Any start above upper does: a candidate between upper and the start is reported as > upper
+  // unless a smaller one replaces it. upper ≥ 0 here; no libm call on this path.)
   Best best;
-  best.d = std::nextafter(upper, std::numeric_limits<double>::infinity());
+  best.d = upper < std::numeric_limits<double>::infinity() ? upper * (1 + 0x1p-50) + 0x1p-1000 : upper;
   const auto result = [&]() {
     SubArcTriangleResult r;
     r.distance = best.d <= upper ? best.d : std::numeric_limits<double>::infinity();

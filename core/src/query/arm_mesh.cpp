@@ -213,8 +213,8 @@ void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps,
     if (cull && !arc_may_beat(arm, a, t, best.clearance + s.w)) continue;
     Vec3 pa, pt;
     // Only d with max(0, d − w) < best.clearance can be offered; the cut sits a little above
-    // best + w so that rounding in that sum never hides one.
-    const double upper = std::nextafter((best.clearance + s.w) * (1 + 1e-15), kInf);
+    // best + w (10⁻¹⁴ relative, far above the sum's rounding) so that rounding never hides one.
+    const double upper = (best.clearance + s.w) * (1 + 1e-14);
     const double d = clipped_distance(arc, t.v, side, eps, upper, false, pa, pt);
     if (d < kInf) offer_tube(best, d, s.w, pa, pt, si, t.index);
   }
