@@ -44,7 +44,9 @@ CALLGRIND = {
                 ("teapot", "collide", "round", "bvh", 200), ("teapot", "distance", "flat", "bvh", 100),
                 ("teapot", "distance", "round", "bvh", 100), ("bunny", "collide", "flat", "bvh", 200),
                 ("bunny", "distance", "flat", "bvh", 100), ("bunny-69k", "collide", "flat", "bvh", 200),
-                ("bunny-69k", "distance", "flat", "bvh", 100), ("teapot", "collide", "flat", "nobvh", 10),
+                ("bunny-69k", "distance", "flat", "bvh", 100), ("teapot", "clearance", "flat", "bvh", 100),
+                ("bunny-69k", "clearance", "flat", "bvh", 100), ("teapot", "collide", "flat", "nobvh", 10),
+                ("teapot", "distance", "flat", "nobvh", 2),
                 ("-", "kernel", "flat", "bvh", 4096)],
 }
 CALLGRIND["full"] = CALLGRIND["default"]
@@ -120,7 +122,8 @@ def rows_from_bench(bench, cg):
     callgrind counts of the matching run."""
     cg_by_key = {}
     for r in cg or []:
-        mode = {"collide": "single_shot", "collide_query": "query_only", "distance": "single_shot"}.get(r["query"], "")
+        mode = {"collide": "single_shot", "collide_query": "query_only", "distance": "single_shot",
+                "clearance": "single_shot"}.get(r["query"], "")
         query = "collide" if r["query"].startswith("collide") else r["query"]
         cg_by_key[(query, r["scene"], r["caps"], r["traversal"], mode)] = r
     rows = []
@@ -161,7 +164,9 @@ def rows_from_bench(bench, cg):
                      "" if target is None else ("≥ %g" % target if query == "batch" else "≤ %g" % target), met,
                      "" if c is None else "%d" % round(c["instructions"] / c["queries"]),
                      "" if c is None else "%.1f" % (c["kernel_calls"] / c["queries"])])
-    return rows
+    # Grouped by query (collide, distance, clearance, kernel, batch), in benchmark order within each.
+    order = {"collide": 0, "distance": 1, "clearance": 2, "kernel": 3, "batch": 4}
+    return sorted(rows, key=lambda r: order.get(r[0], 9))
 
 
 def main():

@@ -82,6 +82,10 @@ def main():
         a, b, r2 = fit(xs, [y for _, y in pts])
         fits["%s/%s" % (sweep, q)] = {"model": "a + b*log10(N)" if sweep == "triangles" else "a + b*S",
                                      "a": a, "b": b, "r2": r2}
+        if sweep == "triangles":
+            # The alternative: a power law, instructions ∝ N^b (b ≈ 0 logarithmic-like, 1 linear).
+            a, b, r2 = fit([math.log10(x) for x, _ in pts], [math.log10(y) for _, y in pts])
+            fits["%s/%s/power" % (sweep, q)] = {"model": "log10(I) = a + b*log10(N)", "a": a, "b": b, "r2": r2}
     stem = os.path.join(args.results, "tables", "core_scaling")
     meta = results.provenance(args.build, extra={"profile": args.profile, "queries_per_point": p["queries"],
                                                  "fits": fits, "callgrind_runs": cg})
@@ -120,7 +124,7 @@ def main():
     except ImportError as e:
         print("make_core_scaling: no plot (%s)" % e, file=sys.stderr)
     for k, v in fits.items():
-        print("make_core_scaling: %s: %s, a=%.0f b=%.0f R²=%.3f" % (k, v["model"], v["a"], v["b"], v["r2"]),
+        print("make_core_scaling: %s: %s, a=%.4g b=%.4g R²=%.3f" % (k, v["model"], v["a"], v["b"], v["r2"]),
               file=sys.stderr)
     print("make_core_scaling: wrote %s.{csv,md,tex,meta.json} and plots/core_scaling in %.0f s" %
           (os.path.relpath(stem, results.ROOT), time.time() - t0), file=sys.stderr)
