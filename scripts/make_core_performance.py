@@ -53,6 +53,12 @@ CALLGRIND["full"] = CALLGRIND["default"]
 KERNEL_SYMBOL = "cdecom::distance_subarc_triangle("
 
 
+def die(msg, who="make_core_performance"):
+    """Bad input or a missing prerequisite: one line naming it, exit status 2."""
+    print("%s: error: %s" % (who, msg), file=sys.stderr)
+    sys.exit(2)
+
+
 def parse_callgrind(path):
     """(total Ir, calls into the kernel) from a callgrind output file (name compression resolved)."""
     names, total, kernel_calls, pending = {}, None, 0, None
@@ -102,7 +108,7 @@ def run_callgrind(build, runs):
 def run_bench(build, profile, out_json):
     exe = os.path.join(build, "bin", "bench_exact")
     if not os.path.exists(exe):
-        sys.exit("make_core_performance: %s missing (build the bench_exact target)" % exe)
+        die("%s missing (build the bench_exact target)" % exe)
     flt, min_time = PROFILES[profile]
     os.makedirs(os.path.dirname(out_json), exist_ok=True)
     tmp = out_json + ".part"
@@ -189,7 +195,7 @@ def main():
         with open(bench_json) as f:
             bench = json.load(f)
     except (OSError, ValueError) as e:
-        sys.exit("make_core_performance: %s: %s" % (bench_json, e))
+        die("%s: %s" % (bench_json, e))
     cg, cg_note = (None, "not run (--no-callgrind)") if args.no_callgrind else run_callgrind(args.build, CALLGRIND[args.profile])
     if cg is not None:
         results.write_atomically(os.path.join(raw, "core_callgrind.json"), json.dumps(cg, indent=2) + "\n")

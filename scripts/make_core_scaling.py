@@ -58,7 +58,7 @@ def main():
         runs += [("sections-%d" % s, q, "flat", "bvh", p["queries"]) for q in QUERIES]
     cg, note = perf.run_callgrind(args.build, runs)
     if cg is None:
-        sys.exit("make_core_scaling: " + note)
+        perf.die(note, "make_core_scaling")
     results.write_atomically(os.path.join(args.results, "raw", args.profile, "core_scaling.json"),
                              json.dumps(cg, indent=2) + "\n")
     columns = ["sweep", "object", "triangles", "sections", "query", "instructions_per_query", "kernel_pairs_per_query"]
