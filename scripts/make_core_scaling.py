@@ -112,9 +112,10 @@ def main():
                 ax1.plot([69666], [float(r[5])], "*", markersize=12, color="black" if r[4] == "collide" else "gray",
                          label="bunny-69k " + r[4])
         ax1.set_xscale("log")
+        ax1.set_yscale("log")
         ax1.set_xlabel("object triangles (sphere)")
         ax1.set_ylabel("instructions per query (callgrind)")
-        ax1.set_title("against triangles (log x: a line is logarithmic)")
+        ax1.set_title("against triangles (log-log: the slope is the exponent)")
         ax2.set_xlabel("sections (same total length)")
         ax2.set_title("against sections")
         for ax in (ax1, ax2):
