@@ -59,8 +59,9 @@ int check(int argc, char** argv) {
     std::optional<double> d;
     if (with_object) {
       method->set_configuration(a);
-      hit = method->collide();
-      d = method->distance();
+      const Method::Answer answer = method->collide_and_distance();
+      hit = answer.collision;
+      d = answer.distance;
     }
     SelfDistance sd;
     if (self) {
