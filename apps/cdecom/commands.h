@@ -7,5 +7,6 @@ int mesh_info(int argc, char** argv);
 int check(int argc, char** argv);
 int check_motion(int argc, char** argv);
 int validate(int argc, char** argv);
+int plan(int argc, char** argv);
 
 }  // namespace cdecom::cli

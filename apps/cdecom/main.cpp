@@ -27,6 +27,15 @@ Usage:
       to row k of TO.csv. Writes motion,collision,witness_tau,clearance_bound,queries,seconds.
       certified (default) never misses a collision; discrete:R checks states R of the motion's
       length apart with METHOD (default exact), endpoints included.
+  cdecom plan --scene SCENE.json --start START.csv --goal GOAL.csv [--row K] --planner P
+              [--method M] [--motion certified|ompl-discrete:R] --time T --out PATH.csv [--seed S]
+              [--caps flat|round] [--edges-out PREFIX] [--scene-out SCENE.obj]
+      One planning query (OMPL): planners RRTConnect, RRTstar, PRM, BITstar, KPIECE1; method any
+      --method name (default exact); motions certified (default with exact) or OMPL's discrete
+      validator at resolution R (default 0.01 otherwise). Writes the path (the check format) and
+      prints whether every edge is certified free. Exit 1 when no path was found in T seconds.
+      --edges-out writes PREFIX.from.csv and PREFIX.to.csv and --scene-out the scene as one OBJ,
+      for `cdecom check-motion --mesh SCENE.obj --from PREFIX.from.csv --to PREFIX.to.csv`.
   cdecom validate --scene NAME|SCENE.json --set random:N|near:N:BAND --methods M1,M2,...
                   [--caps flat|round] [--seed S] [--threads T] [--out-dir DIR]
       Compare methods with the certified CGAL ground-truth oracle on a configuration set; writes
@@ -53,6 +62,7 @@ int main(int argc, char** argv) {
     if (cmd == "mesh-info") return cdecom::cli::mesh_info(argc, argv);
     if (cmd == "check") return cdecom::cli::check(argc, argv);
     if (cmd == "check-motion") return cdecom::cli::check_motion(argc, argv);
+    if (cmd == "plan") return cdecom::cli::plan(argc, argv);
     if (cmd == "validate") return cdecom::cli::validate(argc, argv);
     throw cdecom::InputError("'" + cmd + "': unknown command (see cdecom --help)");
   } catch (const cdecom::InputError& e) {

@@ -8,6 +8,8 @@
 
 #include "cdecom/error.h"
 #include "cdecom/mesh/procedural.h"
+#include "cdecom/mesh/topology.h"
+#include "cdecom/query/point_in_mesh.h"
 
 namespace cdecom {
 
@@ -74,6 +76,35 @@ TriangleMesh procedural_object(const json& p, const Reader& r, std::string& desc
   r.fail("procedural.shape: unknown shape '" + shape + "' (sphere, box, cylinder, clutter)");
 }
 
+// One object: "mesh" with its pose keys, or "procedural". `where` prefixes messages ("" at top
+// level, "objects[2]: " inside the list).
+SceneObject load_object(const json& o, const Reader& r, const std::filesystem::path& dir, const std::string& where) {
+  auto fail = [&](const std::string& what) { r.fail(where + what); };
+  if (o.contains("mesh") == o.contains("procedural")) fail("give exactly one of \"mesh\" and \"procedural\"");
+  SceneObject obj;
+  if (o.contains("mesh")) {
+    if (!o["mesh"].is_string()) fail("mesh: must be a file name");
+    const std::filesystem::path p = o["mesh"].get<std::string>();
+    obj.source = (p.is_absolute() ? p : dir / p).lexically_normal().string();
+    const Reader inner{r.source + (where.empty() ? "" : ": " + where.substr(0, where.size() - 2))};
+    MeshPose pose;
+    if (o.contains("scale")) pose.scale = inner.number(o, "scale");
+    pose.rpy = inner.triple(o, "rotate_rpy", Vec3::Zero());
+    pose.translation = inner.triple(o, "translate", Vec3::Zero());
+    LoadedMesh m = load_mesh(obj.source, pose);
+    obj.mesh = std::move(m.mesh);
+    obj.closed = m.topology.closed();
+  } else {
+    for (const char* key : {"scale", "rotate_rpy", "translate"})
+      if (o.contains(key)) fail(std::string(key) + ": only for a \"mesh\" (procedural objects give their geometry in place)");
+    const Reader inner{r.source + (where.empty() ? "" : ": " + where.substr(0, where.size() - 2))};
+    obj.mesh = procedural_object(o["procedural"], inner, obj.source);
+    obj.closed = analyze_topology(obj.mesh).closed();
+  }
+  if (obj.mesh.triangles.empty()) fail("the object has no triangles");
+  return obj;
+}
+
 }  // namespace
 
 Scene load_scene(const std::string& path) {
@@ -91,33 +122,56 @@ Scene load_scene(const std::string& path) {
   if (!doc.is_object()) r.fail("top level must be an object");
   for (const auto& [key, value] : doc.items())
     if (key != "name" && key != "description" && key != "arm" && key != "mesh" && key != "scale" &&
-        key != "rotate_rpy" && key != "translate" && key != "procedural")
+        key != "rotate_rpy" && key != "translate" && key != "procedural" && key != "objects")
       r.fail("unknown key \"" + key + "\"");
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  auto relative = [&](const std::string& key) {
-    if (!doc.contains(key) || !doc[key].is_string()) r.fail(key + ": must be a file name");
-    const std::filesystem::path p = doc[key].get<std::string>();
-    return (p.is_absolute() ? p : dir / p).lexically_normal().string();
-  };
   Scene scene;
   scene.path = path;
   if (doc.contains("name") && !doc["name"].is_string()) r.fail("name: must be a string");
+  if (doc.contains("description") && !doc["description"].is_string()) r.fail("description: must be a string");
   scene.name = doc.value("name", std::filesystem::path(path).stem().string());
-  scene.arm = load_arm_description(relative("arm"));
-  if (doc.contains("mesh") == doc.contains("procedural")) r.fail("give exactly one of \"mesh\" and \"procedural\"");
-  if (doc.contains("mesh")) {
-    MeshPose pose;
-    if (doc.contains("scale")) pose.scale = r.number(doc, "scale");
-    pose.rpy = r.triple(doc, "rotate_rpy", Vec3::Zero());
-    pose.translation = r.triple(doc, "translate", Vec3::Zero());
-    scene.object_source = relative("mesh");
-    LoadedMesh m = load_mesh(scene.object_source, pose);
-    scene.object = std::move(m.mesh);
-    scene.closed = m.topology.closed();
-  } else {
-    scene.object = procedural_object(doc["procedural"], r, scene.object_source);
-    scene.closed = analyze_topology(scene.object).closed();
+  if (!doc.contains("arm") || !doc["arm"].is_string()) r.fail("arm: must be a file name");
+  {
+    const std::filesystem::path p = doc["arm"].get<std::string>();
+    scene.arm = load_arm_description((p.is_absolute() ? p : dir / p).lexically_normal().string());
   }
+  if (doc.contains("objects")) {
+    for (const char* key : {"mesh", "procedural", "scale", "rotate_rpy", "translate"})
+      if (doc.contains(key)) r.fail(std::string(key) + ": not beside \"objects\" (give it inside an object)");
+    const json& list = doc["objects"];
+    if (!list.is_array() || list.empty()) r.fail("objects: must be a non-empty array of objects");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string where = "objects[" + std::to_string(k) + "]: ";
+      const json& o = list[k];
+      if (!o.is_object()) r.fail(where + "must be an object");
+      for (const auto& [key, value] : o.items())
+        if (key != "name" && key != "mesh" && key != "scale" && key != "rotate_rpy" && key != "translate" &&
+            key != "procedural")
+          r.fail(where + "unknown key \"" + key + "\"");
+      if (o.contains("name") && !o["name"].is_string()) r.fail(where + "name: must be a string");
+      SceneObject obj = load_object(o, r, dir, where);
+      obj.name = o.value("name", "objects[" + std::to_string(k) + "]");
+      scene.objects.push_back(std::move(obj));
+    }
+  } else {
+    SceneObject obj = load_object(doc, r, dir, "");
+    obj.name = scene.name;
+    scene.objects.push_back(std::move(obj));
+  }
+  // The merge rule of scene.h: the arm base (origin) must lie outside every closed object.
+  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+    const SceneObject& o = scene.objects[k];
+    if (o.closed && point_in_closed_mesh(Vec3::Zero(), o.mesh))
+      r.fail((doc.contains("objects") ? "objects[" + std::to_string(k) + "]: " : std::string()) +
+             "the arm base (the origin) is inside this closed object, so every configuration collides");
+  }
+  std::string described;
+  for (const SceneObject& o : scene.objects) {
+    append(scene.object, o.mesh);
+    described += (described.empty() ? "" : "; ") + o.source;
+  }
+  scene.object_source = scene.objects.size() == 1 ? scene.objects[0].source : described;
+  scene.closed = analyze_topology(scene.object).closed();
   return scene;
 }
 

@@ -1,0 +1,50 @@
+#include "cdecom/planning/path_certification.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "cdecom/error.h"
+#include "cdecom/motion/certified_motion.h"
+
+namespace cdecom::planning {
+
+PathCertificate certify_path(const std::vector<Arm>& path, CapModel caps, const ExactObject& object,
+                             const PlanningChecks& checks) {
+  require_supported(checks);
+  if (path.empty()) throw InputError("certify_path: the path has no states");
+  const auto t0 = std::chrono::steady_clock::now();
+  PathCertificate c;
+  c.edges = path.size() - 1;
+  double bound = std::numeric_limits<double>::infinity();
+  if (path.size() == 1) {
+    const ArmMeshDistance d = distance(path[0], caps, object);
+    c.queries = 1;
+    if (d.collision) {
+      c.colliding_edges = 1;
+      c.first_colliding_edge = 0;
+      c.witness_tau = 0;
+    }
+    bound = d.distance;
+  }
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const MotionCheckResult r = check_motion(path[k], path[k + 1], caps, object);
+    c.queries += r.queries;
+    c.exhausted = c.exhausted || r.exhausted;
+    if (r.collision) {
+      if (c.first_colliding_edge < 0) {
+        c.first_colliding_edge = static_cast<long>(k);
+        c.witness_tau = r.witness_tau;
+      }
+      ++c.colliding_edges;
+    } else {
+      bound = std::min(bound, r.clearance_bound);
+    }
+  }
+  c.correct = c.colliding_edges == 0;
+  c.clearance_bound = c.correct ? bound : 0;
+  c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return c;
+}
+
+}  // namespace cdecom::planning
