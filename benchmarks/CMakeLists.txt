@@ -26,3 +26,8 @@ cdecom_warnings(bench_tool)
 add_executable(bench_motion bench_motion.cpp)
 target_link_libraries(bench_motion PRIVATE cdecom_harness cdecom::methods cdecom::groundtruth)
 cdecom_warnings(bench_motion)
+
+# The planning benchmark (OMPL, planning/): one experiment per process, driven by scripts/run_planning.py.
+add_executable(bench_planning bench_planning.cpp)
+target_link_libraries(bench_planning PRIVATE cdecom::planning)
+cdecom_warnings(bench_planning)

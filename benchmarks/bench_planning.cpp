@@ -1,0 +1,224 @@
+// bench_planning: one planning experiment (motion-and-planning.md §5, issue 12 item 3) with OMPL's
+// ompl::tools::Benchmark: a scene, one stored problem (row K of the start/goal tables), a collision
+// method with its motion validator, the chosen planners, a fixed time limit and N runs seeded from
+// --seed. Writes the OMPL benchmark log (ompl_benchmark_statistics turns it into Planner Arena's
+// SQLite) and a CSV of runs with our columns (collision checks, time checking, certified
+// correctness of the returned path). One experiment per process because OMPL's seed is global and
+// can be set only before its first random generator: the driver (scripts/run_planning.py) runs the
+// profiles, resumes, and makes the tables. Both files are written atomically. Exit 2 on bad input.
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cdecom/error.h"
+#include "cdecom/io/atomic_file.h"
+#include "cdecom/io/configuration_table.h"
+#include "cdecom/io/scene.h"
+#include "cdecom/planning/counted_planner.h"
+#include "cdecom/planning/planning_context.h"
+
+namespace {
+
+using namespace cdecom;
+namespace ot = ompl::tools;
+
+const char* kUsage =
+    "bench_planning --scene SCENE.json --problems PREFIX --row K --method M --motion certified|ompl-discrete:R\n"
+    "               --planners P1,P2,... --time T --runs N --seed S --out-log F.log --out-runs F.csv\n"
+    "               [--caps flat|round] [--problem-name NAME]\n"
+    "  PREFIX.start.csv / PREFIX.goal.csv: row K is the problem (datasets/problems/).\n";
+
+double number(const std::string& text, const std::string& option) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) throw InputError(option + ": '" + text + "' is not a number");
+  return v;
+}
+
+std::size_t integer(const std::string& text, const std::string& option, double lo, double hi) {
+  const double v = number(text, option);
+  if (v != std::floor(v) || v < lo || v > hi)
+    throw InputError(option + ": must be an integer from " + std::to_string(static_cast<long long>(lo)) + " to " +
+                     std::to_string(static_cast<long long>(hi)));
+  return static_cast<std::size_t>(v);
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
+}
+
+Arm row_of(const std::string& path, std::size_t row, const ArmDescription& arm, CapModel caps) {
+  const auto rows = load_configuration_table(path, arm, caps);
+  if (row > rows.size())
+    throw InputError(path + ": --row " + std::to_string(row) + ": the table has " + std::to_string(rows.size()) +
+                     " configurations");
+  Arm q;
+  q.sections = rows[row - 1].sections;
+  return q;
+}
+
+// The run properties we add to OMPL's (its log format: "name TYPE").
+struct Extra {
+  std::string key, column;
+};
+const std::vector<Extra> kExtra = {
+    {"exact solution BOOLEAN", "exact_solution"},
+    {"state checks INTEGER", "state_checks"},
+    {"motion checks INTEGER", "motion_checks"},
+    {"collision checks INTEGER", "collision_checks"},
+    {"checking time REAL", "checking_time"},
+    {"certified correct BOOLEAN", "certified_correct"},
+    {"colliding edges INTEGER", "colliding_edges"},
+    {"first colliding edge INTEGER", "first_colliding_edge"},
+    {"witness tau REAL", "witness_tau"},
+    {"path edges INTEGER", "path_edges"},
+    {"certification queries INTEGER", "certification_queries"},
+    {"certification time REAL", "certification_time"},
+};
+// OMPL's own properties we copy into the CSV.
+const std::vector<Extra> kOmpl = {
+    {"time REAL", "time"},
+    {"solution length REAL", "length"},
+    {"graph states INTEGER", "states"},
+    {"graph motions INTEGER", "motions"},
+};
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+int run(int argc, char** argv) {
+  std::map<std::string, std::string> o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    static const std::vector<std::string> known = {"--scene", "--problems", "--row", "--method", "--motion",
+                                                   "--planners", "--time", "--runs", "--seed", "--out-log",
+                                                   "--out-runs", "--caps", "--problem-name"};
+    if (std::find(known.begin(), known.end(), a) == known.end()) throw InputError(a + ": unknown option");
+    if (i + 1 >= argc) throw InputError(a + ": needs a value");
+    o[a] = argv[++i];
+  }
+  for (const char* req : {"--scene", "--problems", "--row", "--method", "--motion", "--planners", "--time", "--runs",
+                          "--seed", "--out-log", "--out-runs"})
+    if (!o.count(req)) throw InputError(std::string(req) + ": required\n" + kUsage);
+  const std::size_t seed = integer(o["--seed"], "--seed", 1, 4294967295.0);
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));  // before any OMPL random generator exists
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const double time_limit = number(o["--time"], "--time");
+  if (!(time_limit > 0 && time_limit <= 3600)) throw InputError("--time: must be in (0, 3600] seconds");
+  const std::size_t runs = integer(o["--runs"], "--runs", 1, 100000);
+  const std::size_t row = integer(o["--row"], "--row", 1, 1e9);
+  const CapModel caps = cap_model_from_string(o.count("--caps") ? o["--caps"] : "flat");
+  const std::vector<std::string> planners = split(o["--planners"]);
+  if (planners.empty()) throw InputError("--planners: give at least one");
+  for (const std::string& p : planners) planning::require_planner_name(p);
+
+  const Scene scene = load_scene(o["--scene"]);
+  const std::string prefix = o["--problems"];
+  const Arm start = row_of(prefix + ".start.csv", row, scene.arm, caps);
+  const Arm goal = row_of(prefix + ".goal.csv", row, scene.arm, caps);
+  const std::string problem =
+      o.count("--problem-name") ? o["--problem-name"] : std::filesystem::path(prefix).filename().string() + ":" +
+                                                             std::to_string(row);
+  auto ctx = planning::make_planning_context(scene, o["--method"], o["--motion"], caps);
+  ctx->set_problem(start, goal);
+  planning::PlanningContext& c = *ctx;
+
+  const std::string name = scene.name + " " + problem + " " + c.method_spec + " " + c.motion_spec;
+  ot::Benchmark bench(*c.setup, name);
+  bench.addExperimentParameter("scene", "VARCHAR(255)", scene.name);
+  bench.addExperimentParameter("problem", "VARCHAR(255)", problem);
+  bench.addExperimentParameter("method", "VARCHAR(255)", c.method_spec);
+  bench.addExperimentParameter("motion", "VARCHAR(255)", c.motion_spec);
+  bench.addExperimentParameter("caps", "VARCHAR(255)", to_string(caps));
+  bench.addExperimentParameter("self_collision", "VARCHAR(255)", c.checks.self_collision_column());
+  for (const std::string& p : planners)
+    bench.addPlanner(std::make_shared<planning::CountedPlanner>(planning::make_planner(p, c.setup->getSpaceInformation()),
+                                                                c.counters));
+  bench.setPostRunEvent([&c](const ompl::base::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
+    // The counts of solve() alone (counted_planner.h); OMPL's path check and certification are not counted.
+    const auto* counted = dynamic_cast<const planning::CountedPlanner*>(planner.get());
+    if (counted == nullptr) throw std::runtime_error("bench_planning: a planner not wrapped in CountedPlanner");
+    const planning::CheckCounters n = counted->solve_counters();
+    run["state checks INTEGER"] = std::to_string(n.state_checks);
+    run["motion checks INTEGER"] = std::to_string(n.motion_checks);
+    run["collision checks INTEGER"] = std::to_string(n.state_checks + n.motion_checks);
+    run["checking time REAL"] = fmt(n.seconds());
+    const ompl::base::ProblemDefinitionPtr& pdef = planner->getProblemDefinition();
+    const bool exact = pdef && pdef->hasExactSolution();
+    run["exact solution BOOLEAN"] = exact ? "1" : "0";
+    if (!exact) {
+      run["certified correct BOOLEAN"] = "0";
+      return;
+    }
+    const auto* path = dynamic_cast<const ompl::geometric::PathGeometric*>(pdef->getSolutionPath().get());
+    if (path == nullptr) throw std::runtime_error("bench_planning: a solution that is not a geometric path");
+    const planning::PathCertificate cert = c.certify(*path);
+    run["certified correct BOOLEAN"] = cert.correct ? "1" : "0";
+    run["colliding edges INTEGER"] = std::to_string(cert.colliding_edges);
+    run["first colliding edge INTEGER"] = std::to_string(cert.first_colliding_edge);
+    run["witness tau REAL"] = fmt(cert.witness_tau);
+    run["path edges INTEGER"] = std::to_string(cert.edges);
+    run["certification queries INTEGER"] = std::to_string(cert.queries);
+    run["certification time REAL"] = fmt(cert.seconds);
+  });
+  ot::Benchmark::Request req(time_limit, 4096.0, static_cast<unsigned>(runs), 0.05, false, false, false);
+  bench.benchmark(req);
+
+  // The OMPL log, atomically (OMPL writes a file; we move it into place).
+  const std::string log_path = o["--out-log"], tmp_log = log_path + ".tmp";
+  if (!bench.saveResultsToFile(tmp_log.c_str())) throw InputError(log_path + ": cannot be written");
+  std::filesystem::rename(tmp_log, log_path);
+
+  std::ostringstream csv;
+  csv << "scene,problem,method,motion,caps,self_collision,time_limit,seed,planner,run";
+  for (const Extra& e : kOmpl) csv << ',' << e.column;
+  for (const Extra& e : kExtra) csv << ',' << e.column;
+  csv << '\n';
+  const ot::Benchmark::CompleteExperiment& data = bench.getRecordedExperimentData();
+  for (const ot::Benchmark::PlannerExperiment& pe : data.planners) {
+    const std::string& pname = planners[static_cast<std::size_t>(&pe - data.planners.data())];
+    for (std::size_t r = 0; r < pe.runs.size(); ++r) {
+      const auto& run = pe.runs[r];
+      csv << scene.name << ',' << problem << ',' << c.method_spec << ',' << c.motion_spec << ',' << to_string(caps)
+          << ',' << c.checks.self_collision_column() << ',' << fmt(time_limit) << ',' << seed << ',' << pname << ','
+          << r + 1;
+      for (const Extra& e : kOmpl) csv << ',' << (run.count(e.key) ? run.at(e.key) : "");
+      for (const Extra& e : kExtra) csv << ',' << (run.count(e.key) ? run.at(e.key) : "");
+      csv << '\n';
+    }
+  }
+  write_file_atomically(o["--out-runs"], csv.str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const cdecom::InputError& e) {
+    std::fprintf(stderr, "bench_planning: error: %s\n", e.what());
+    return 2;
+  }
+}
