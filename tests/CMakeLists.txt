@@ -23,6 +23,7 @@ if(NOT CDECOM_CORE_ONLY)
   add_subdirectory(groundtruth)
   add_subdirectory(report)
   add_subdirectory(harness)
+  add_subdirectory(planning)
   add_subdirectory(slurm)   # label slurm: a one-node cluster of this machine (skipped where none starts)
 endif()
 

@@ -111,3 +111,74 @@ TEST(Scenes, ThinObjectsForMotions) {
   EXPECT_GE(rim, 64);
   EXPECT_NEAR(wb.max().z() - wb.min().z(), 1.0, 1e-12);
 }
+
+// Multi-object scenes (issue 12 item 1): every object is loaded with its pose, the soup is their
+// concatenation, and the merge rule of scene.h holds: on the soup the exact verdict equals "any
+// object collides", checked object by object on random configurations (closed and open objects mixed).
+TEST(Scenes, MultiObjectSoupEqualsAnyObject) {
+  for (const std::string name : {"shelf", "wall-hole", "thin", "clutter-mesh"}) {
+    const Scene scene = load_scene(scene_path(name));
+    ASSERT_GE(scene.objects.size(), 2u) << name;
+    std::size_t triangles = 0;
+    std::vector<ExactObject> parts;
+    for (const SceneObject& o : scene.objects) {
+      triangles += o.mesh.triangles.size();
+      parts.push_back(prepare_object(o.mesh));
+      EXPECT_EQ(parts.back().closed, o.closed) << name << " " << o.name;
+    }
+    EXPECT_EQ(scene.object.triangles.size(), triangles) << name;
+    const ExactObject soup = prepare_object(scene.object);
+    int hits = 0;
+    for (const Arm& q : random_configurations(scene.arm, 300, 12)) {
+      bool any = false;
+      for (const ExactObject& p : parts) any = any || collide(q, CapModel::flat, p);
+      EXPECT_EQ(collide(q, CapModel::flat, soup), any) << name;
+      hits += any;
+    }
+    EXPECT_GT(hits, 0) << name;  // the objects are within reach
+    EXPECT_LT(hits, 300) << name;
+  }
+  // Named objects and their closedness: the shelf's boards are closed boxes, the teapot is open.
+  const Scene shelf = load_scene(scene_path("shelf"));
+  ASSERT_EQ(shelf.objects.size(), 7u);
+  EXPECT_EQ(shelf.objects[0].name, "board-low");
+  EXPECT_TRUE(shelf.objects[0].closed);
+  EXPECT_EQ(shelf.objects[5].name, "teapot");
+  EXPECT_FALSE(shelf.objects[5].closed);
+  EXPECT_FALSE(shelf.closed);                                // one open object: the soup is open
+  // Four closed boxes meeting at faces: each closed, the soup not (coincident vertices make its edges
+  // non-manifold), which the merge rule makes harmless.
+  for (const SceneObject& o : load_scene(scene_path("wall-hole")).objects) EXPECT_TRUE(o.closed) << o.name;
+  // The thin scene's plate is 1 mm thick and its wires 1 mm in radius.
+  const Scene thin = load_scene(scene_path("thin"));
+  EXPECT_NEAR(bounding_box(thin.objects[0].mesh).sizes().x(), 1e-3, 1e-12);
+  EXPECT_NEAR(bounding_box(thin.objects[2].mesh).sizes().x(), 2e-3, 1e-12);
+  // The single-object form gives one object, as before.
+  const Scene teapot = load_scene(scene_path("teapot"));
+  ASSERT_EQ(teapot.objects.size(), 1u);
+  EXPECT_EQ(teapot.objects[0].mesh.triangles.size(), teapot.object.triangles.size());
+}
+
+TEST(Scenes, BadMultiObjectScenesNameTheElement) {
+  const std::string arm = (std::filesystem::path(CDECOM_DATASETS) / "arms/octarm.json").string();
+  const std::string box = "{\"shape\": \"box\", \"min\": [0.5, 0, 0], \"max\": [0.6, 0.1, 0.1]}";
+  auto bad = [&](const std::string& name, const std::string& objects, std::initializer_list<std::string> parts) {
+    expect_input_error([&] { load_scene(write_file(name, "{\"arm\": \"" + arm + "\", " + objects + "}")); }, parts);
+  };
+  bad("m1.json", "\"objects\": []", {"m1.json", "objects: must be a non-empty array"});
+  bad("m2.json", "\"objects\": [{\"procedural\": " + box + "}, {\"procedural\": " + box + ", \"colour\": 1}]",
+      {"m2.json", "objects[1]", "unknown key \"colour\""});
+  bad("m3.json", "\"objects\": [{\"procedural\": " + box + "}], \"mesh\": \"x.ply\"",
+      {"m3.json", "mesh: not beside \"objects\""});
+  bad("m4.json", "\"objects\": [{\"procedural\": " + box + "}, {\"name\": \"a\"}]",
+      {"m4.json", "objects[1]", "exactly one of \"mesh\" and \"procedural\""});
+  bad("m5.json", "\"objects\": [{\"procedural\": " + box + ", \"scale\": 2}]",
+      {"m5.json", "objects[0]", "scale: only for a \"mesh\""});
+  bad("m6.json", "\"objects\": [{\"procedural\": " + box + "}, {\"procedural\": {\"shape\": \"box\", \"min\": [-1, -1, -1], \"max\": [1, 1, 1]}}]",
+      {"m6.json", "objects[1]", "arm base (the origin) is inside this closed object"});
+  bad("m7.json", "\"objects\": [{\"procedural\": {\"shape\": \"sphere\", \"radius\": -1, \"triangles\": 100}}]",
+      {"m7.json", "objects[0]", "radius"});
+  bad("m8.json", "\"objects\": [{\"mesh\": \"nowhere.ply\", \"translate\": [1, 2]}]", {"m8.json", "objects[0]", "translate", "three numbers"});
+  bad("m9.json", "\"objects\": [5]", {"m9.json", "objects[0]: must be an object"});
+  bad("m10.json", "\"objects\": [{\"name\": 3, \"procedural\": " + box + "}]", {"m10.json", "objects[0]: name: must be a string"});
+}
