@@ -7,7 +7,9 @@
 // can be set only before its first random generator: the driver (scripts/run_planning.py) runs the
 // profiles, resumes, and makes the tables. Both files are written atomically. Exit 2 on bad input.
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -103,6 +105,84 @@ std::string fmt(double v) {
   return buf;
 }
 
+// OMPL's Benchmark with its run loop replaced: OMPL's own starts with SimpleSetup::print, whose
+// printProperties estimates the valid-state probability and the average valid motion length from
+// thousands of validity and motion checks (about 80 s with fcl-mesh:2000:refit per experiment,
+// seen here), which measures nothing we report. This loop records OMPL's standard run properties
+// (time, memory, status, solved, approximate solution, solution length/smoothness/clearance/
+// segments, correct solution, graph states and motions, the planner's own properties) in the same
+// CompleteExperiment, so saveResultsToFile writes OMPL's log format for ompl_benchmark_statistics.
+// Differences: no progress properties, no memory limit (planners run in this thread), and the
+// setup information is a short description instead of the sampled estimates.
+class CheckedBenchmark : public ot::Benchmark {
+ public:
+  CheckedBenchmark(ompl::geometric::SimpleSetup& setup, const std::string& name, std::string info)
+      : ot::Benchmark(setup, name), info_(std::move(info)) {}
+
+  void benchmark(const Request& req) override {
+    namespace ob = ompl::base;
+    exp_.planners.clear();
+    exp_.maxTime = req.maxTime;
+    exp_.maxMem = req.maxMem;
+    exp_.runCount = req.runCount;
+    exp_.host = ompl::machine::getHostname();
+    exp_.cpuInfo = ompl::machine::getCPUInfo();
+    exp_.seed = ompl::RNG::getSeed();
+    exp_.startTime = ompl::time::now();
+    exp_.setupInfo = info_;
+    const ob::SpaceInformationPtr& si = gsetup_->getSpaceInformation();
+    for (const ob::PlannerPtr& planner : planners_) {
+      PlannerExperiment pe;
+      pe.name = "geometric_" + planner->getName();
+      gsetup_->setPlanner(planner);
+      gsetup_->setup();
+      planner->params().getParams(pe.common);
+      for (unsigned j = 0; j < req.runCount; ++j) {
+        planner->clear();
+        gsetup_->getProblemDefinition()->clearSolutionPaths();
+        if (preRun_) preRun_(planner);
+        const ompl::machine::MemUsage_t mem0 = ompl::machine::getProcessMemoryUsage();
+        const ompl::time::point t0 = ompl::time::now();
+        const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(req.maxTime));
+        const double used = ompl::time::seconds(ompl::time::now() - t0);
+        const ompl::machine::MemUsage_t mem1 = ompl::machine::getProcessMemoryUsage();
+        RunProperties run;
+        run["time REAL"] = fmt(used);
+        run["memory REAL"] = fmt((mem1 > mem0 ? static_cast<double>(mem1 - mem0) : 0.0) / (1024.0 * 1024.0));
+        run["status ENUM"] = std::to_string(static_cast<int>(ob::PlannerStatus::StatusType(status)));
+        const bool solved = static_cast<bool>(status);
+        run["solved BOOLEAN"] = solved ? "1" : "0";
+        const ob::ProblemDefinitionPtr& pdef = gsetup_->getProblemDefinition();
+        if (solved && pdef->hasSolution()) {
+          run["approximate solution BOOLEAN"] = pdef->hasApproximateSolution() ? "1" : "0";
+          run["solution difference REAL"] = fmt(pdef->getSolutionDifference());
+          const auto* path = dynamic_cast<const ompl::geometric::PathGeometric*>(pdef->getSolutionPath().get());
+          if (path != nullptr) {
+            run["solution length REAL"] = fmt(path->length());
+            run["solution smoothness REAL"] = fmt(path->smoothness());
+            run["solution clearance REAL"] = fmt(path->clearance());
+            run["solution segments INTEGER"] = std::to_string(path->getStateCount() - 1);
+            run["correct solution BOOLEAN"] = path->check() ? "1" : "0";
+          }
+        }
+        ob::PlannerData pd(si);
+        planner->getPlannerData(pd);
+        run["graph states INTEGER"] = std::to_string(pd.numVertices());
+        run["graph motions INTEGER"] = std::to_string(pd.numEdges());
+        for (const auto& [key, value] : pd.properties) run[key] = value;
+        if (postRun_) postRun_(planner, run);
+        pe.runs.push_back(run);
+        pe.runsProgressData.emplace_back();
+      }
+      exp_.planners.push_back(std::move(pe));
+    }
+    exp_.totalDuration = ompl::time::seconds(ompl::time::now() - exp_.startTime);
+  }
+
+ private:
+  std::string info_;
+};
+
 int run(int argc, char** argv) {
   std::map<std::string, std::string> o;
   for (int i = 1; i < argc; ++i) {
@@ -145,7 +225,13 @@ int run(int argc, char** argv) {
   planning::PlanningContext& c = *ctx;
 
   const std::string name = scene.name + " " + problem + " " + c.method_spec + " " + c.motion_spec;
-  ot::Benchmark bench(*c.setup, name);
+  std::ostringstream info;
+  info << "cdecom bench_planning: state space RealVectorStateSpace of dimension " << c.space->getDimension()
+       << " (kappa, s, phi per section, the arm's ranges); validity checker " << c.method_spec << "; motion validator "
+       << c.motion_spec << "; caps " << to_string(caps) << "; self_collision " << c.checks.self_collision_column()
+       << "; scene " << scene.name << " (" << scene.object.triangles.size() << " triangles, " << scene.objects.size()
+       << " objects)\n";
+  CheckedBenchmark bench(*c.setup, name, info.str());
   bench.addExperimentParameter("scene", "VARCHAR(255)", scene.name);
   bench.addExperimentParameter("problem", "VARCHAR(255)", problem);
   bench.addExperimentParameter("method", "VARCHAR(255)", c.method_spec);

@@ -33,12 +33,12 @@ PROFILES = {
                               ("clutter-mesh", "random", 1)],
                     planners=PLANNERS, time=0.5, runs=2,
                     combos=["exact@certified", "exact@ompl-discrete:0.01", "fcl-capsules:16@ompl-discrete:0.01",
-                            "fcl-mesh:2000@ompl-discrete:0.01"]),
+                            "fcl-mesh:200:refit@ompl-discrete:0.01"]),
     # The paper's size: every stored problem, 50 runs per combination (hours).
     "full": dict(problems="all", planners=PLANNERS, time=5.0, runs=50,
                  combos=["exact@certified", "exact@ompl-discrete:0.01", "exact@ompl-discrete:0.05",
                          "fcl-capsules:8@ompl-discrete:0.01", "fcl-capsules:16@ompl-discrete:0.01",
-                         "fcl-mesh:2000@ompl-discrete:0.01", "bullet-gimpact:2000@ompl-discrete:0.01"]),
+                         "fcl-mesh:2000:refit@ompl-discrete:0.01", "bullet-gimpact:2000:refit@ompl-discrete:0.01"]),
 }
 
 
