@@ -5,12 +5,10 @@ results.write_table (provenance sidecar) and RESULTS/plots/motion_missed_vs_time
     make_motion_tables.py --build BUILD [--profile smoke|default|full] [--results RESULTS] [--from-json FILE]
 """
 import argparse
-import io
 import json
 import os
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "lib"))
 import results  # noqa: E402
@@ -41,14 +39,7 @@ def plot(rows, plots):
     ax.set_title("Motion checks: missed collisions against time (one point per scene × motion set)")
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
-    os.makedirs(plots, exist_ok=True)
-    for ext in ("png", "svg"):
-        buf = io.BytesIO() if ext == "png" else io.StringIO()
-        fig.savefig(buf, format=ext, dpi=130 if ext == "png" else None, bbox_inches="tight")
-        fd, tmp = tempfile.mkstemp(dir=plots, prefix=".tmp-")
-        with os.fdopen(fd, "wb" if ext == "png" else "w") as f:
-            f.write(buf.getvalue())
-        os.replace(tmp, os.path.join(plots, "motion_missed_vs_time." + ext))
+    results.save_figure(fig, plots, "motion_missed_vs_time")
     plt.close(fig)
 
 

@@ -7,12 +7,10 @@ and RESULTS/plots/planning_success_vs_time.{png,svg}. Called by run_planning.py;
 import argparse
 import csv
 import glob
-import io
 import json
 import os
 import statistics
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "lib"))
 import results  # noqa: E402
@@ -97,8 +95,9 @@ def plot(rows, plots):
     scenes = sorted({r["scene"] for r in rows})
     combos = sorted({(r["method"], r["motion"]) for r in rows})
     fig, axes = plt.subplots(1, len(scenes), figsize=(3.6 * len(scenes), 3.6), squeeze=False, sharey=True)
-    limit = max(r["time_limit"] for r in rows)
-    ts = [limit * (10 ** (k / 20.0 - 3)) for k in range(0, 61)]  # 1e-3 .. 1 x the time limit
+    # Planners may overrun their limit by one check; optimizing ones (RRT*, PRM, BIT*) report their whole time.
+    longest = max(r["time"] for r in rows) * 1.001
+    ts = [longest * (10 ** (k / 20.0 - 3)) for k in range(0, 61)]  # 1e-3 .. 1 x the longest run
     for ax, scene in zip(axes[0], scenes):
         for i, combo in enumerate(combos):
             rs = [r for r in rows if r["scene"] == scene and (r["method"], r["motion"]) == combo]
@@ -114,16 +113,10 @@ def plot(rows, plots):
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("% of runs (all planners)")
     handles, labels = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=6, loc="lower center", ncol=2, bbox_to_anchor=(0.5, -0.02 - 0.03 * len(combos)))
-    fig.suptitle("Planning: solved (solid) and certified-correct (dashed) runs by time", fontsize=10)
-    os.makedirs(plots, exist_ok=True)
-    for ext in ("png", "svg"):
-        buf = io.BytesIO() if ext == "png" else io.StringIO()
-        fig.savefig(buf, format=ext, dpi=130 if ext == "png" else None, bbox_inches="tight")
-        fd, tmp = tempfile.mkstemp(dir=plots, prefix=".tmp-")
-        with os.fdopen(fd, "wb" if ext == "png" else "w") as f:
-            f.write(buf.getvalue())
-        os.replace(tmp, os.path.join(plots, "planning_success_vs_time." + ext))
+    fig.legend(handles, labels, fontsize=6, loc="lower center", ncol=2, bbox_to_anchor=(0.5, -0.12 - 0.035 * len(combos)))
+    fig.suptitle("Planning: runs solved (solid) and certified correct (dashed) by the planner's reported time "
+                 "(optimizing planners use their whole limit)", fontsize=9)
+    results.save_figure(fig, plots, "planning_success_vs_time")
     plt.close(fig)
 
 

@@ -26,6 +26,18 @@ def write_atomically(path, text):
         raise
 
 
+def save_figure(fig, plots, stem):
+    """PLOTS/STEM.png and PLOTS/STEM.svg of a matplotlib figure, each written atomically."""
+    os.makedirs(plots, exist_ok=True)
+    for ext in ("png", "svg"):
+        buf = io.BytesIO() if ext == "png" else io.StringIO()
+        fig.savefig(buf, format=ext, dpi=130 if ext == "png" else None, bbox_inches="tight")
+        fd, tmp = tempfile.mkstemp(dir=plots, prefix=".tmp-")
+        with os.fdopen(fd, "wb" if ext == "png" else "w") as f:
+            f.write(buf.getvalue())
+        os.replace(tmp, os.path.join(plots, stem + "." + ext))
+
+
 def cpu_model():
     try:
         with open("/proc/cpuinfo") as f:
