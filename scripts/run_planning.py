@@ -34,15 +34,17 @@ PROFILES = {
                     planners=PLANNERS, time=0.5, runs=2,
                     combos=["exact@certified", "exact@ompl-discrete:0.01", "fcl-capsules:16@ompl-discrete:0.01",
                             "fcl-mesh:200:refit@ompl-discrete:0.01"]),
-    # The paper's size: every stored problem, 50 runs per combination (hours).
-    "full": dict(problems="all", planners=PLANNERS, time=5.0, runs=50,
+    # The paper's size: the first two problems of every stored set (14), 50 runs per combination, 1 s
+    # each: at most 14 x 7 x 5 x 50 s, about 7 h (planners that stop at a solution take less).
+    "full": dict(problems=2, planners=PLANNERS, time=1.0, runs=50,
                  combos=["exact@certified", "exact@ompl-discrete:0.01", "exact@ompl-discrete:0.05",
                          "fcl-capsules:8@ompl-discrete:0.01", "fcl-capsules:16@ompl-discrete:0.01",
                          "fcl-mesh:2000:refit@ompl-discrete:0.01", "bullet-gimpact:2000:refit@ompl-discrete:0.01"]),
 }
 
 
-def all_problems(datasets):
+def all_problems(datasets, per_set=None):
+    """(scene, kind, row) of every stored problem, or of the first per_set of each set."""
     out = []
     d = os.path.join(datasets, "problems")
     for f in sorted(os.listdir(d)):
@@ -50,7 +52,7 @@ def all_problems(datasets):
             scene, kind = f[:-len(".start.csv")].split(".", 1)
             with open(os.path.join(d, f)) as fh:
                 rows = sum(1 for line in fh if line.strip()) - 1
-            out += [(scene, kind, r) for r in range(1, rows + 1)]
+            out += [(scene, kind, r) for r in range(1, min(rows, per_set or rows) + 1)]
     return out
 
 
@@ -64,7 +66,8 @@ def run_tasks(args, profile):
     raw = os.path.join(args.results, "raw", args.profile, "planning")
     for sub in ("logs", "runs"):
         os.makedirs(os.path.join(raw, sub), exist_ok=True)
-    problems = all_problems(datasets) if profile["problems"] == "all" else profile["problems"]
+    problems = (all_problems(datasets, profile["problems"]) if isinstance(profile["problems"], int)
+                else profile["problems"])
     combos = args.combos.split(",") if args.combos else profile["combos"]
     tasks = [(p, c) for p in problems for c in combos]
     binary = os.path.join(args.build, "bin", "bench_planning")
