@@ -100,7 +100,7 @@ TEST(MethodValidityChecker, AgreesWithTheExactQuery) {
 // A planted colliding edge: free at both ends, across a wire of radius 1 mm in between. The certificate
 // rejects it with a witness where the arm touches the plate; a dense reference (2,001 exact
 // states) agrees that the edge collides; a free edge before it is accepted.
-TEST(PathCertification, RejectsAnEdgeThroughTheThinPlate) {
+TEST(PathCertification, RejectsAnEdgeAcrossAThinWire) {
   const Scene s = scene("thin");
   const ExactObject object = prepare_object(s.object);
   const Arm a = bent(s, 1.27), b = bent(s, 1.87);
