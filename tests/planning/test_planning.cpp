@@ -9,7 +9,11 @@
 
 #include <cmath>
 
+#include <filesystem>
+
 #include "cdecom/error.h"
+#include "cdecom/io/configuration_table.h"
+#include "cdecom/kinematics/forward.h"
 #include "cdecom/io/random_configurations.h"
 #include "cdecom/io/scene.h"
 #include "cdecom/planning/arm_state_space.h"
@@ -185,4 +189,36 @@ TEST(Planning, EveryPlannerReturnsCertifiedPaths) {
     }
     EXPECT_TRUE(ctx->certify(ctx->setup->getSolutionPath()).correct) << name;
   }
+}
+
+// The stored problems (datasets/problems/) are valid planning queries: within the arm's ranges,
+// exact clearance of at least 1 cm (the generator's rule, checked here independently), and the
+// through-hole goals lie beyond the wall (tip x > 0.36) with their starts in front of it.
+TEST(Problems, StoredStartsAndGoalsHaveClearance) {
+  const std::string dir = std::string(CDECOM_DATASETS) + "/problems/";
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string file = entry.path().filename().string();
+    const std::size_t dot = file.find('.');
+    if (file.size() < 10 || file.substr(file.size() - 10) != ".start.csv") continue;
+    const std::string scene_name = file.substr(0, dot), stem = dir + file.substr(0, file.size() - 10);
+    const Scene s = scene(scene_name);
+    const ExactObject object = prepare_object(s.object);
+    auto space = make_arm_state_space(s.arm);
+    for (const char* end : {".start.csv", ".goal.csv"}) {
+      for (const ConfigurationRow& row : load_configuration_table(stem + end, s.arm, CapModel::flat)) {
+        Arm q;
+        q.sections = row.sections;
+        require_in_bounds(q, *space, stem + end);
+        EXPECT_GE(distance(q, CapModel::flat, object).distance, 0.01) << stem << end << " line " << row.line;
+        const double tip_x = forward_kinematics(q).tip.back().translation().x();
+        if (file.rfind("wall-hole.through-hole", 0) == 0) {
+          if (std::string(end) == ".goal.csv") EXPECT_GT(tip_x, 0.36);
+          else EXPECT_LT(tip_x, 0.20);
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 54);  // 27 problems
 }
