@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Planning tables and plot (issue 12 item 6) from bench_planning's run tables: writes
 RESULTS/tables/planning_summary.{csv,md,tex,meta.json} (one row per scene x planner x method@motion)
-and RESULTS/plots/planning_success_vs_time.{png,svg}. Called by run_planning.py; alone:
+and RESULTS/plots/planning_success_vs_time.{png,svg} and planning_time_breakdown.{png,svg}. Called by run_planning.py; alone:
     make_planning_tables.py --raw RESULTS/raw/PROFILE/planning [--build BUILD] [--results RESULTS]
 """
 import argparse
@@ -120,6 +120,36 @@ def plot(rows, plots):
     plt.close(fig)
 
 
+def plot_breakdown(rows, plots):
+    """Mean planning time per run, split into collision checking and the rest, per scene and combo."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    scenes = sorted({r["scene"] for r in rows})
+    combos = sorted({(r["method"], r["motion"]) for r in rows})
+    fig, axes = plt.subplots(1, len(scenes), figsize=(3.6 * len(scenes), 3.8), squeeze=False, sharey=True)
+    for ax, scene in zip(axes[0], scenes):
+        check, rest = [], []
+        for combo in combos:
+            rs = [r for r in rows if r["scene"] == scene and (r["method"], r["motion"]) == combo]
+            n = max(1, len(rs))
+            c = sum(r["checking_time"] for r in rs) / n
+            check.append(c)
+            rest.append(max(0.0, sum(r["time"] for r in rs) / n - c))
+        xs = list(range(len(combos)))
+        ax.bar(xs, check, color="#d62728", label="collision checking")
+        ax.bar(xs, rest, bottom=check, color="0.7", label="rest of the planner")
+        ax.set_xticks(xs)
+        ax.set_xticklabels(["%s\n@%s" % c for c in combos], rotation=60, ha="right", fontsize=6)
+        ax.set_title(scene, fontsize=9)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0][0].set_ylabel("mean time per run (s, all planners)")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("Planning time per run: collision checking and the rest", fontsize=10)
+    results.save_figure(fig, plots, "planning_time_breakdown")
+    plt.close(fig)
+
+
 def make(build, results_dir, raw, names=None, profile_name=None, profile=None):
     rows = read_runs(raw, names)
     if not rows:
@@ -144,7 +174,8 @@ def make(build, results_dir, raw, names=None, profile_name=None, profile=None):
                         "every returned path certified (self-collision off)")
     results.write_atomically(os.path.join(tables, "planning_summary.records.json"), json.dumps(records, indent=1) + "\n")
     plot(rows, os.path.join(results_dir, "plots"))
-    print("make_planning_tables: wrote %s/planning_summary.* and plots/planning_success_vs_time.*" % tables,
+    plot_breakdown(rows, os.path.join(results_dir, "plots"))
+    print("make_planning_tables: wrote %s/planning_summary.* and plots/planning_{success_vs_time,time_breakdown}.*" % tables,
           file=sys.stderr)
 
 

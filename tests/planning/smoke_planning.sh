@@ -12,7 +12,7 @@ $py "$src/scripts/run_planning.py" --build "$build" --profile smoke --results "$
 raw="$out/raw/smoke/planning"
 ls "$raw"/logs/*.log >/dev/null || fail "no OMPL logs"
 for ext in csv md tex meta.json; do [ -s "$out/tables/planning_summary.$ext" ] || fail "planning_summary.$ext missing"; done
-for ext in png svg; do [ -s "$out/plots/planning_success_vs_time.$ext" ] || fail "plot .$ext missing"; done
+for ext in png svg; do for p in planning_success_vs_time planning_time_breakdown; do [ -s "$out/plots/$p.$ext" ] || fail "plot $p.$ext missing"; done; done
 $py - "$raw/planning.db" "$out/tables/planning_summary.csv" "$out/tables/planning_summary.meta.json" "$raw/runs" <<'PY' || fail "content"
 import csv, glob, json, sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
