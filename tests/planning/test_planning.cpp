@@ -182,7 +182,8 @@ TEST(Planning, EveryPlannerReturnsCertifiedPaths) {
     goal.sections[2].kappa = 2.0;
     ctx->set_problem(straight(s), goal);
     ctx->setup->setPlanner(make_planner(name, ctx->setup->getSpaceInformation()));
-    const auto status = ctx->setup->solve(0.5);
+    // 2 s, generous for the sanitizer build: most stop at their first (here optimal) solution, one uses the whole limit.
+    const auto status = ctx->setup->solve(2.0);
     if (status != ompl::base::PlannerStatus::EXACT_SOLUTION) {
       ADD_FAILURE() << name << ": " << status.asString();
       continue;
