@@ -45,3 +45,7 @@ add_custom_target(cdecom_test_binaries DEPENDS ${_cdecom_test_binaries})
 if(TARGET cdecom)
   add_dependencies(cdecom_test_binaries cdecom)
 endif()
+# The planning tests (label planning) run these programs.
+if(TARGET bench_planning)
+  add_dependencies(cdecom_test_binaries bench_planning make_planning_problems)
+endif()
