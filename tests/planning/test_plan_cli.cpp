@@ -44,7 +44,8 @@ std::vector<int> check_edges(const std::string& prefix, const std::string& obj) 
 TEST(PlanCli, PathTableIsReproducibleAndVerifiedByCheckMotion) {
   const std::string out = (scratch_dir() / "p1.csv").string(), again = (scratch_dir() / "p2.csv").string();
   const std::string prefix = (scratch_dir() / "p1").string(), obj = (scratch_dir() / "thin.obj").string();
-  const std::string args = "--planner RRTConnect --method exact --time 5 --seed 3";
+  // RRTConnect returns at its first solution: the long limit only matters for slow (sanitizer) builds.
+  const std::string args = "--planner RRTConnect --method exact --time 300 --seed 3";
   const CommandResult r = run_command(plan_cmd(args + " --edges-out " + prefix + " --scene-out " + obj, out));
   ASSERT_EQ(r.status, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("certified: correct"), std::string::npos) << r.out;
@@ -72,7 +73,7 @@ TEST(PlanCli, WrongPathIsReportedAndCheckMotionAgrees) {
   bool found = false;
   for (int seed = 1; seed <= 20 && !found; ++seed) {
     const CommandResult r = run_command(plan_cmd("--planner RRTConnect --method fcl-capsules:16 --motion ompl-discrete:0.05 "
-                                                 "--time 2 --seed " + std::to_string(seed) + " --edges-out " + prefix +
+                                                 "--time 60 --seed " + std::to_string(seed) + " --edges-out " + prefix +
                                                  " --scene-out " + obj, out));
     if (r.status != 0 || r.out.find("certified: NOT correct") == std::string::npos) continue;
     found = true;

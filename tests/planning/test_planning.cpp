@@ -182,8 +182,13 @@ TEST(Planning, EveryPlannerReturnsCertifiedPaths) {
     goal.sections[2].kappa = 2.0;
     ctx->set_problem(straight(s), goal);
     ctx->setup->setPlanner(make_planner(name, ctx->setup->getSpaceInformation()));
-    // 2 s, generous for the sanitizer build: most stop at their first (here optimal) solution, one uses the whole limit.
-    const auto status = ctx->setup->solve(2.0);
+    // 2 s (one planner here uses its whole limit, the others stop at their first solution); once
+    // more with 30 s where a slow (sanitizer) build found none: no timing threshold decides the test.
+    ompl::base::PlannerStatus status = ctx->setup->solve(2.0);
+    if (status != ompl::base::PlannerStatus::EXACT_SOLUTION) {
+      ctx->setup->clear();
+      status = ctx->setup->solve(30.0);
+    }
     if (status != ompl::base::PlannerStatus::EXACT_SOLUTION) {
       ADD_FAILURE() << name << ": " << status.asString();
       continue;
