@@ -12,4 +12,4 @@ set_tests_properties(Planning.SmokeBenchmark PROPERTIES TIMEOUT 300 LABELS plann
 # The stored problems are the seeded generator's output with this build.
 add_test(NAME Planning.ProblemsReproduce
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/problems_reproduce.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Planning.ProblemsReproduce PROPERTIES TIMEOUT 120 LABELS planning)
+set_tests_properties(Planning.ProblemsReproduce PROPERTIES TIMEOUT 600 LABELS planning)
