@@ -32,3 +32,7 @@ cdecom_warnings(bench_motion)
 add_executable(core_counts core_counts.cpp)
 target_link_libraries(core_counts PRIVATE cdecom_harness cdecom::io cdecom::core)
 cdecom_warnings(core_counts)
+# The planning benchmark (OMPL, planning/): one experiment per process, driven by scripts/run_planning.py.
+add_executable(bench_planning bench_planning.cpp)
+target_link_libraries(bench_planning PRIVATE cdecom::planning)
+cdecom_warnings(bench_planning)
