@@ -37,7 +37,7 @@ namespace ot = ompl::tools;
 const char* kUsage =
     "bench_planning --scene SCENE.json --problems PREFIX --row K --method M --motion certified|ompl-discrete:R\n"
     "               --planners P1,P2,... --time T --runs N --seed S --out-log F.log --out-runs F.csv\n"
-    "               [--caps flat|round] [--problem-name NAME]\n"
+    "               [--caps flat|round] [--problem-name NAME] [--self-collision]\n"
     "  PREFIX.start.csv / PREFIX.goal.csv: row K is the problem (datasets/problems/).\n";
 
 double number(const std::string& text, const std::string& option) {
@@ -194,6 +194,10 @@ int run(int argc, char** argv) {
     static const std::vector<std::string> known = {"--scene", "--problems", "--row", "--method", "--motion",
                                                    "--planners", "--time", "--runs", "--seed", "--out-log",
                                                    "--out-runs", "--caps", "--problem-name"};
+    if (a == "--self-collision") {
+      o[a] = "1";
+      continue;
+    }
     if (std::find(known.begin(), known.end(), a) == known.end()) throw InputError(a + ": unknown option");
     if (i + 1 >= argc) throw InputError(a + ": needs a value");
     o[a] = argv[++i];
@@ -220,7 +224,9 @@ int run(int argc, char** argv) {
   const std::string problem =
       o.count("--problem-name") ? o["--problem-name"] : std::filesystem::path(prefix).filename().string() + ":" +
                                                              std::to_string(row);
-  auto ctx = planning::make_planning_context(scene, o["--method"], o["--motion"], caps);
+  planning::PlanningChecks checks;
+  checks.self_collision = o.count("--self-collision") > 0;
+  auto ctx = planning::make_planning_context(scene, o["--method"], o["--motion"], caps, checks);
   ctx->set_problem(start, goal);
   planning::PlanningContext& c = *ctx;
 

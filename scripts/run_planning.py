@@ -22,24 +22,29 @@ sys.path.insert(0, os.path.join(HERE, "lib"))
 import results  # noqa: E402
 
 PLANNERS = ["RRTConnect", "RRTstar", "PRM", "BITstar", "KPIECE1"]
-# Profiles: problems as (scene, problem set, row); combos as method@motion (planning_context.h).
+# Profiles: problems as (scene, problem set, row); combos as method@motion (planning_context.h);
+# self_collision: every method's states and motions also checked for self-collision by the exact
+# self query (planning/checks.h), and every path certified with it.
 PROFILES = {
     # CTest: a few seconds.
     "smoke": dict(problems=[("thin", "across-plate", 1)], planners=["RRTConnect", "PRM"], time=0.3, runs=2,
-                  combos=["exact@certified", "fcl-capsules:16@ompl-discrete:0.05"]),
+                  combos=["exact@certified", "fcl-capsules:16@ompl-discrete:0.05"], self_collision=True),
     # scripts/reproduce's default profile: about 3-4 minutes on 2 cores.
     "default": dict(problems=[("shelf", "reach-low", 1), ("wall-hole", "through-hole", 1),
                               ("thin", "across-plate", 1), ("thin", "across-wires", 1),
                               ("clutter-mesh", "random", 1)],
                     planners=PLANNERS, time=0.5, runs=2,
                     combos=["exact@certified", "exact@ompl-discrete:0.01", "fcl-capsules:16@ompl-discrete:0.01",
-                            "fcl-mesh:200:refit@ompl-discrete:0.01"]),
+                            "fcl-octree:10:16@ompl-discrete:0.01", "fcl-mesh:200:refit@ompl-discrete:0.01"],
+                    self_collision=True),
     # The paper's size: the first two problems of every stored set (14), 50 runs per combination, 1 s
     # each: at most 14 x 7 x 5 x 50 s, about 7 h (planners that stop at a solution take less).
     "full": dict(problems=2, planners=PLANNERS, time=1.0, runs=50,
                  combos=["exact@certified", "exact@ompl-discrete:0.01", "exact@ompl-discrete:0.05",
                          "fcl-capsules:8@ompl-discrete:0.01", "fcl-capsules:16@ompl-discrete:0.01",
-                         "fcl-mesh:2000:refit@ompl-discrete:0.01", "bullet-gimpact:2000:refit@ompl-discrete:0.01"]),
+                         "fcl-octree:10:16@ompl-discrete:0.01", "fcl-octree:5:16@ompl-discrete:0.01",
+                         "fcl-mesh:2000:refit@ompl-discrete:0.01", "bullet-gimpact:2000:refit@ompl-discrete:0.01"],
+                 self_collision=True),
 }
 
 
@@ -77,7 +82,8 @@ def run_tasks(args, profile):
         method, motion = combo.split("@", 1)
         seed = zlib.crc32(name.encode()) % 2147483647 + 1  # fixed per task: reruns and resumes are reproducible
         params = dict(scene=scene, problems=kind, row=row, method=method, motion=motion,
-                      planners=profile["planners"], time=profile["time"], runs=profile["runs"], seed=seed)
+                      planners=profile["planners"], time=profile["time"], runs=profile["runs"], seed=seed,
+                      self_collision=profile["self_collision"])
         log, runs, side = (os.path.join(raw, "logs", name + ".log"), os.path.join(raw, "runs", name + ".csv"),
                            os.path.join(raw, "runs", name + ".json"))
         if all(os.path.exists(p) for p in (log, runs, side)):
@@ -89,6 +95,8 @@ def run_tasks(args, profile):
                "--problem-name", "%s:%d" % (kind, row), "--method", method, "--motion", motion,
                "--planners", ",".join(profile["planners"]), "--time", str(profile["time"]),
                "--runs", str(profile["runs"]), "--seed", str(seed), "--out-log", log, "--out-runs", runs]
+        if profile["self_collision"]:
+            cmd.append("--self-collision")
         load = results.load_average()
         subprocess.run(cmd, check=True)
         results.write_atomically(side, json.dumps(dict(params=params, load_average_before=load,

@@ -51,7 +51,8 @@ int plan(int argc, char** argv) {
   const Options opts =
       parse_options(argc, argv, 2,
                     {"--scene", "--start", "--goal", "--row", "--planner", "--method", "--motion", "--time", "--out",
-                     "--seed", "--caps", "--edges-out", "--scene-out"});
+                     "--seed", "--caps", "--edges-out", "--scene-out"},
+                    {"--self-collision"});
   if (!opts.positional.empty())
     throw InputError("plan: unexpected argument '" + opts.positional[0] + "' (see --help)");
   // OMPL's seed must be set before any of its random generators exists (ompl/util/RandomNumbers.h).
@@ -71,7 +72,9 @@ int plan(int argc, char** argv) {
   const Arm start = table_row(opts.require("--start"), row, scene.arm, caps, "--start");
   const Arm goal = table_row(opts.require("--goal"), row, scene.arm, caps, "--goal");
 
-  auto ctx = planning::make_planning_context(scene, method, motion, caps);
+  planning::PlanningChecks checks;
+  checks.self_collision = opts.has("--self-collision");
+  auto ctx = planning::make_planning_context(scene, method, motion, caps, checks);
   ctx->set_problem(start, goal);
   ctx->setup->setPlanner(planning::make_planner(planner_name, ctx->setup->getSpaceInformation()));
   ctx->setup->setup();

@@ -17,12 +17,13 @@ CertifiedMotionValidator::CertifiedMotionValidator(const ompl::base::SpaceInform
       object_(object),
       checks_(checks),
       counters_(std::move(counters)) {
-  require_supported(checks_);
 }
 
 MotionCheckResult CertifiedMotionValidator::check(const Arm& q0, const Arm& q1) const {
   const auto t0 = std::chrono::steady_clock::now();
-  MotionCheckResult r = check_motion(q0, q1, caps_, object_);
+  MotionCheckOptions options;
+  options.self_collision = checks_.self_collision;
+  MotionCheckResult r = check_motion(q0, q1, caps_, object_, options);
   counters_->motion_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++counters_->motion_checks;
   counters_->motion_queries += r.queries;

@@ -4,27 +4,23 @@
 
 #include "cdecom/error.h"
 #include "cdecom/planning/arm_state_space.h"
+#include "cdecom/query/self_collision.h"
 
 namespace cdecom::planning {
-
-void require_supported(const PlanningChecks& checks) {
-  if (checks.self_collision)
-    throw InputError("self-collision: not available in this build (issue 11); planning checks the environment only");
-}
 
 namespace {
 using Clock = std::chrono::steady_clock;
 }
 
 MethodValidityChecker::MethodValidityChecker(const ompl::base::SpaceInformationPtr& si, ArmDescription arm,
-                                             std::unique_ptr<Method> method, PlanningChecks checks,
+                                             std::unique_ptr<Method> method, CapModel caps, PlanningChecks checks,
                                              std::shared_ptr<CheckCounters> counters)
     : ompl::base::StateValidityChecker(si),
       arm_(std::move(arm)),
+      caps_(caps),
       method_(std::move(method)),
       checks_(checks),
       counters_(std::move(counters)) {
-  require_supported(checks_);
   specs_.clearanceComputationType = method_->name().rfind("exact", 0) == 0
                                         ? ompl::base::StateValidityCheckerSpecs::EXACT
                                         : ompl::base::StateValidityCheckerSpecs::NONE;
@@ -32,8 +28,9 @@ MethodValidityChecker::MethodValidityChecker(const ompl::base::SpaceInformationP
 
 bool MethodValidityChecker::isValid(const ompl::base::State* state) const {
   const auto t0 = Clock::now();
-  method_->set_configuration(state_to_arm(state, arm_));
-  const bool valid = !method_->collide();
+  const Arm arm = state_to_arm(state, arm_);
+  method_->set_configuration(arm);
+  const bool valid = !method_->collide() && self_free(arm);
   counters_->state_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
   ++counters_->state_checks;
   return valid;
@@ -41,14 +38,21 @@ bool MethodValidityChecker::isValid(const ompl::base::State* state) const {
 
 bool MethodValidityChecker::isValid(const ompl::base::State* state, double& dist) const {
   const auto t0 = Clock::now();
-  method_->set_configuration(state_to_arm(state, arm_));
-  const bool valid = !method_->collide();
+  const Arm arm = state_to_arm(state, arm_);
+  method_->set_configuration(arm);
+  const bool valid = !method_->collide() && self_free(arm);
   dist = 0;
   if (valid)
     if (const std::optional<double> d = method_->distance()) dist = *d;
   counters_->state_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
   ++counters_->state_checks;
   return valid;
+}
+
+bool MethodValidityChecker::self_free(const Arm& arm) const {
+  if (!checks_.self_collision) return true;
+  prepare_arm(arm, caps_, prepared_);
+  return !self_collide(prepared_);
 }
 
 // Not counted: OMPL's Benchmark asks every path state's clearance after the run (PathGeometric::

@@ -6,20 +6,25 @@
 
 #include "cdecom/error.h"
 #include "cdecom/motion/certified_motion.h"
+#include "cdecom/query/self_collision.h"
 
 namespace cdecom::planning {
 
 PathCertificate certify_path(const std::vector<Arm>& path, CapModel caps, const ExactObject& object,
                              const PlanningChecks& checks) {
-  require_supported(checks);
   if (path.empty()) throw InputError("certify_path: the path has no states");
   const auto t0 = std::chrono::steady_clock::now();
   PathCertificate c;
   c.edges = path.size() - 1;
   double bound = std::numeric_limits<double>::infinity();
   if (path.size() == 1) {
-    const ArmMeshDistance d = distance(path[0], caps, object);
+    ArmMeshDistance d = distance(path[0], caps, object);
     c.queries = 1;
+    if (checks.self_collision && !d.collision) {
+      const SelfDistance s = self_distance(path[0], caps);
+      if (s.collision) d.collision = c.self = true;
+      d.distance = std::min(d.distance, 0.5 * s.distance);  // as check_motion counts it
+    }
     if (d.collision) {
       c.colliding_edges = 1;
       c.first_colliding_edge = 0;
@@ -27,14 +32,17 @@ PathCertificate certify_path(const std::vector<Arm>& path, CapModel caps, const 
     }
     bound = d.distance;
   }
+  MotionCheckOptions options;
+  options.self_collision = checks.self_collision;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    const MotionCheckResult r = check_motion(path[k], path[k + 1], caps, object);
+    const MotionCheckResult r = check_motion(path[k], path[k + 1], caps, object, options);
     c.queries += r.queries;
     c.exhausted = c.exhausted || r.exhausted;
     if (r.collision) {
       if (c.first_colliding_edge < 0) {
         c.first_colliding_edge = static_cast<long>(k);
         c.witness_tau = r.witness_tau;
+        c.self = r.self;
       }
       ++c.colliding_edges;
     } else {

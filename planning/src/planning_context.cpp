@@ -45,7 +45,6 @@ ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationP
 std::unique_ptr<PlanningContext> make_planning_context(const Scene& scene, const std::string& method_spec,
                                                        const std::string& motion_spec, CapModel caps,
                                                        const PlanningChecks& checks) {
-  require_supported(checks);
   auto c = std::make_unique<PlanningContext>();
   c->scene = scene;
   c->caps = caps;
@@ -80,7 +79,7 @@ std::unique_ptr<PlanningContext> make_planning_context(const Scene& scene, const
   c->setup = std::make_unique<og::SimpleSetup>(c->space);
   const ob::SpaceInformationPtr& si = c->setup->getSpaceInformation();
   si->setStateValidityChecker(
-      std::make_shared<MethodValidityChecker>(si, scene.arm, std::move(method), checks, c->counters));
+      std::make_shared<MethodValidityChecker>(si, scene.arm, std::move(method), caps, checks, c->counters));
   if (certified) {
     si->setMotionValidator(
         std::make_shared<CertifiedMotionValidator>(si, scene.arm, caps, c->exact, checks, c->counters));

@@ -25,7 +25,7 @@ assert rows, "no summary rows"
 for c in ("scene", "planner", "method", "motion", "self collision", "solved %", "correct %", "wrong paths",
           "time median s", "collision checks median", "checking share %"):
     assert c in rows[0], "column %s missing" % c
-assert all(r["self collision"] == "off" for r in rows)
+assert all(r["self collision"] == "on" for r in rows)
 runs = [r for f in glob.glob(sys.argv[4] + "/*.csv") for r in csv.DictReader(open(f))]
 exact = [r for r in runs if r["motion"] == "certified" and r["exact_solution"] == "1"]
 assert all(r["certified_correct"] == "1" for r in exact), "an exact@certified path is not certified correct"

@@ -3,6 +3,8 @@
 // certified validator refusing a motion OMPL's discrete validator accepts, and seeded planning.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
@@ -10,12 +12,14 @@
 #include <cmath>
 
 #include <filesystem>
+#include <random>
 
 #include "cdecom/error.h"
 #include "cdecom/io/configuration_table.h"
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/io/random_configurations.h"
 #include "cdecom/io/scene.h"
+#include "cdecom/query/self_collision.h"
 #include "cdecom/planning/arm_state_space.h"
 #include "cdecom/planning/path_certification.h"
 #include "cdecom/planning/planning_context.h"
@@ -161,14 +165,52 @@ TEST(PlanningContext, BadSpecsAreInputErrors) {
   EXPECT_THROW(make_planning_context(s, "exact", "discrete:0.01", CapModel::flat), InputError);
   EXPECT_THROW(make_planning_context(s, "nonsense", "ompl-discrete:0.01", CapModel::flat), InputError);
   EXPECT_THROW(make_planner("RRT", nullptr), InputError);
-  PlanningChecks self;
-  self.self_collision = true;
-  EXPECT_THROW(make_planning_context(s, "exact", "certified", CapModel::flat, self), InputError);
   auto ctx = make_planning_context(s, "exact", "certified", CapModel::flat);
   // A start through the front plate (the reference says it collides).
   const Arm hit = arm_of(s, {5.0, 0.3, 0, 0, 0.25, 0, 0, 0.2, 0});
   ASSERT_TRUE(collide(hit, CapModel::flat, ctx->exact));
   EXPECT_THROW(ctx->set_problem(hit, straight(s)), InputError);
+}
+
+// With self-collision on, a state whose sections meet is invalid for every method (the exact self
+// query decides it), a path through it is not certified and says why; off, the same state is valid.
+TEST(PlanningChecks, SelfCollisionMakesAFoldedArmInvalid) {
+  const Scene s = scene("thin");
+  const ExactObject object = prepare_object(s.object);
+  // The first seeded configuration in the arm's ranges whose sections meet and which is clear of the scene.
+  std::mt19937_64 g(20261215);
+  std::uniform_real_distribution<double> u(0, 1);
+  Arm folded;
+  for (int tries = 0;; ++tries) {
+    ASSERT_LT(tries, 200000) << "no self-colliding configuration found";
+    std::vector<double> v;
+    for (const auto& sec : s.arm.sections) {
+      v.push_back((2 * u(g) - 1) * *sec.curvature_max);
+      v.push_back(*sec.length_min + (*sec.length_max - *sec.length_min) * u(g));
+      v.push_back((2 * u(g) - 1) * M_PI);
+    }
+    folded = arm_of(s, {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]});
+    if (self_collide(folded, CapModel::flat) && !collide(folded, CapModel::flat, object)) break;
+  }
+  PlanningChecks self;
+  self.self_collision = true;
+  for (const char* method : {"exact", "fcl-capsules:16"}) {
+    for (const bool on : {false, true}) {
+      auto ctx = make_planning_context(s, method, method == std::string("exact") ? "certified" : "ompl-discrete:0.01",
+                                       CapModel::flat, on ? self : PlanningChecks{});
+      auto si = ctx->setup->getSpaceInformation();
+      ompl::base::State* st = si->allocState();
+      arm_to_state(folded, st);
+      EXPECT_EQ(si->isValid(st), !on) << method << (on ? " self on" : " self off");
+      si->freeState(st);
+    }
+  }
+  const PathCertificate with = certify_path({straight(s), folded}, CapModel::flat, object, self);
+  EXPECT_FALSE(with.correct);
+  EXPECT_EQ(with.first_colliding_edge, 0);
+  const PathCertificate alone = certify_path({folded}, CapModel::flat, object, self);
+  EXPECT_FALSE(alone.correct);
+  EXPECT_TRUE(alone.self);
 }
 
 // Every planner solves an easy problem of the thin scene with exact + certified motions, and every

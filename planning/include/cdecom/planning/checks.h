@@ -1,7 +1,9 @@
 #pragma once
 // What the planning layer checks, stated once so the tables can say it (motion-and-planning.md §4,
-// §5): the environment always; self-collision is a flag for when the exact self-collision test
-// (issue 11) lands. Setting it now is an InputError, never a silent no-op.
+// §5): the environment always, with the chosen method; self-collision between the arm's sections
+// when asked, always by the exact self query (query/self_collision.h) whatever the method, as
+// `cdecom check --self-collision` does: the baselines have no self test of their own, so the
+// comparison between methods stays one of environment checks.
 #include <cstddef>
 #include <string>
 
@@ -12,8 +14,6 @@ struct PlanningChecks {
   std::string self_collision_column() const { return self_collision ? "on" : "off"; }
 };
 
-// Throws InputError when a check is asked for that this build cannot do.
-void require_supported(const PlanningChecks& checks);
 
 // Work done by the collision checking of one planning run (reset before each run).
 struct CheckCounters {

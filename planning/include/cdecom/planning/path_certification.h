@@ -16,9 +16,11 @@ struct PathCertificate {
   std::size_t edges = 0;
   std::size_t colliding_edges = 0;  // edges not certified free (all edges are checked)
   long first_colliding_edge = -1;   // 0-based: the edge from path[k] to path[k+1]
-  double witness_tau = -1;          // on that edge: a τ where the arm touches the object
+  double witness_tau = -1;          // on that edge: a τ where the arm touches the object (or itself)
+  bool self = false;                // that witness is a self-collision (checks.self_collision)
   bool exhausted = false;           // some edge spent its budget (counted as colliding)
   double clearance_bound = 0;       // correct: a certified lower bound on the clearance along the path
+                                    // (with self-collision: on min(object clearance, self gap / 2))
   std::size_t queries = 0;          // exact distance queries
   double seconds = 0;
 };
