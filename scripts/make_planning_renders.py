@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Renders of planned paths (issue 12 item 6): for each planning scene, one `cdecom plan` query
-(problem row 1 of the scene's first set, RRTConnect, seed 1) with exact + certified motions, and on
+(problem row 1 of the scene's first set, RRTConnect, seed 1, self-collision on) with exact + certified motions, and on
 the thin scene also one with fcl-capsules:16 + ompl-discrete:0.05, whose path the certification
 rejects. The arm is drawn at up to 8 states along the path (light to dark), the colliding state at
 the witness τ of the first colliding edge in red. Writes RESULTS/plots/planning_render_*.{png,svg}.
@@ -30,7 +30,8 @@ def plan(build, tmp, scene, kind, method, motion):
     r = subprocess.run([os.path.join(build, "bin", "cdecom"), "plan", "--scene",
                         os.path.join(results.ROOT, "datasets", "scenes", scene + ".json"), "--start",
                         prefix + ".start.csv", "--goal", prefix + ".goal.csv", "--row", "1", "--planner", "RRTConnect",
-                        "--method", method, "--motion", motion, "--time", "10", "--seed", "1", "--out", out],
+                        "--method", method, "--motion", motion, "--time", "10", "--seed", "1", "--out", out,
+                        "--self-collision"],
                        capture_output=True, text=True)
     if r.returncode != 0:
         return None, r.stdout.strip().splitlines()[-1] if r.stdout.strip() else r.stderr.strip()
