@@ -1,9 +1,13 @@
 #pragma once
 // The arm as FCL capsules on each section's chord polyline, shared by fcl-capsules:K and
 // fcl-octree:R:K (their accuracy bounds: fcl_capsules_method.h).
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include "cdecom/arm.h"
 #include "cdecom/error.h"
@@ -12,6 +16,7 @@
 namespace cdecom {
 
 struct FclCapsuleChain {
+  static inline const fcl::Transform3<double> kIdentity = fcl::Transform3<double>::Identity();
   std::vector<fcl::Capsule<double>> capsules;  // centred, along local z (FCL's convention)
   std::vector<fcl::Transform3<double>> poses;
 
@@ -39,6 +44,29 @@ struct FclCapsuleChain {
         a = b;
       }
     }
+  }
+
+  // Whether a capsule touches `object` (placed at the identity), stopping at the first that does.
+  bool collides(const fcl::CollisionGeometry<double>* object) const {
+    const fcl::CollisionRequest<double> request;  // one contact: stop at the first hit
+    for (std::size_t c = 0; c < capsules.size(); ++c) {
+      fcl::CollisionResult<double> result;
+      fcl::collide(&capsules[c], poses[c], object, kIdentity, request, result);
+      if (result.isCollision()) return true;
+    }
+    return false;
+  }
+
+  // The least separation over the capsules, with FCL's defaults as users run it (libccd's GJK,
+  // stopping once a step gains < 1e-6 m, so up to about that much too large). One result across
+  // the capsules: FCL prunes each traversal against the best so far. FCL reports a penetrating
+  // capsule as −1 ("in collision"): a separation never goes below 0.
+  double distance(const fcl::CollisionGeometry<double>* object) const {
+    if (capsules.empty()) return std::numeric_limits<double>::infinity();
+    const fcl::DistanceRequest<double> request;
+    fcl::DistanceResult<double> result;
+    for (std::size_t c = 0; c < capsules.size(); ++c) fcl::distance(&capsules[c], poses[c], object, kIdentity, request, result);
+    return std::max(0.0, result.min_distance);
   }
 
   std::size_t bytes() const { return capsules.size() * (sizeof(fcl::Capsule<double>) + sizeof(fcl::Transform3<double>)); }

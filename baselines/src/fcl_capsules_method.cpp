@@ -28,35 +28,16 @@ class FclCapsulesMethod final : public Method {
   void set_configuration(const Arm& arm) override { chain_.set(arm, k_, caps_); }
 
   // Capsule against triangles: surfaces only, so a capsule wholly inside a closed object is missed.
-  bool collide() override {
-    if (!object_) return false;
-    const fcl::CollisionRequest<double> request;  // one contact: stop at the first hit
-    for (std::size_t c = 0; c < chain_.capsules.size(); ++c) {
-      fcl::CollisionResult<double> result;
-      fcl::collide(&chain_.capsules[c], chain_.poses[c], object_.get(), kIdentity, request, result);
-      if (result.isCollision()) return true;
-    }
-    return false;
-  }
+  bool collide() override { return object_ && chain_.collides(object_.get()); }
 
   std::optional<double> distance() override {
-    if (!object_ || chain_.capsules.empty()) return std::numeric_limits<double>::infinity();
-    // FCL's defaults, as users run it: libccd's GJK, stopping once a step gains < 1e-6 m, so a
-    // distance can come out up to about that much too large.
-    const fcl::DistanceRequest<double> request;
-    // One result across the capsules: FCL prunes each traversal against the best so far.
-    fcl::DistanceResult<double> result;
-    for (std::size_t c = 0; c < chain_.capsules.size(); ++c)
-      fcl::distance(&chain_.capsules[c], chain_.poses[c], object_.get(), kIdentity, request, result);
-    // A penetrating capsule gives FCL's −1 ("in collision"): a separation never goes below 0.
-    return std::max(0.0, result.min_distance);
+    return object_ ? chain_.distance(object_.get()) : std::numeric_limits<double>::infinity();
   }
 
   std::size_t model_bytes() const override { return chain_.bytes(); }
   std::size_t object_bytes() const override { return fcl_bvh_bytes(object_.get()); }
 
  private:
-  static inline const fcl::Transform3<double> kIdentity = fcl::Transform3<double>::Identity();
   int k_;
   CapModel caps_;
   std::shared_ptr<FclBvh> object_;

@@ -124,36 +124,16 @@ class FclOctreeMethod final : public Method {
   void set_configuration(const Arm& arm) override { chain_.set(arm, k_, caps_); }
 
   // Voxels are solid boxes, so a closed object's interior counts (its voxels are occupied).
-  bool collide() override {
-    if (!octree_) return false;
-    const fcl::CollisionRequest<double> request;  // one contact: stop at the first hit
-    for (std::size_t c = 0; c < chain_.capsules.size(); ++c) {
-      fcl::CollisionResult<double> result;
-      fcl::collide(&chain_.capsules[c], chain_.poses[c], octree_.get(), kIdentity, request, result);
-      if (result.isCollision()) return true;
-    }
-    return false;
-  }
+  bool collide() override { return octree_ && chain_.collides(octree_.get()); }
 
   std::optional<double> distance() override {
-    if (!octree_ || chain_.capsules.empty()) return std::numeric_limits<double>::infinity();
-    const fcl::DistanceRequest<double> request;  // FCL's defaults, as for fcl-capsules
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t c = 0; c < chain_.capsules.size(); ++c) {
-      fcl::DistanceResult<double> result;
-      fcl::distance(&chain_.capsules[c], chain_.poses[c], octree_.get(), kIdentity, request, result);
-      // In collision FCL returns −1 for an octree (design note §5): a separation never goes below 0.
-      best = std::min(best, std::max(0.0, result.min_distance));
-      if (best == 0) break;
-    }
-    return best;
+    return octree_ ? chain_.distance(octree_.get()) : std::numeric_limits<double>::infinity();
   }
 
   std::size_t model_bytes() const override { return chain_.bytes(); }
   std::size_t object_bytes() const override { return map_ ? map_->memoryUsage() + sizeof(fcl::OcTree<double>) : 0; }
 
  private:
-  static inline const fcl::Transform3<double> kIdentity = fcl::Transform3<double>::Identity();
   int voxel_mm_, k_;
   CapModel caps_;
   std::shared_ptr<VoxelTree> map_;
