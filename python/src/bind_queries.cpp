@@ -17,6 +17,7 @@
 #include "cdecom/motion/certified_motion.h"
 #include "cdecom/query/arm_mesh.h"
 #include "cdecom/query/batch.h"
+#include "cdecom/query/self_collision.h"
 #include "convert.h"
 #include "objects.h"
 
@@ -129,7 +130,24 @@ class Exact {
 
   // The certified check of the straight motion q0 → q1 (core/motion/certified_motion.h,
   // motion-and-planning §3): never misses a collision. GIL released while it runs.
-  MotionCheckResult check_motion(const py::handle& q0, const py::handle& q1) {
+  // Self-collision between the arm's sections (core/query/self_collision.h): one configuration
+  // gives a SelfDistance, m of them a list, computed over all cores with the GIL released.
+  py::object self_distance(const py::handle& q, int threads) {
+    const Configurations c = configurations(q, radii_.size());
+    if (!c.batch) {
+      fill_arm(c.row(0), radii_, scratch_);
+      prepare_arm(scratch_, caps_, prepared_);
+      return py::cast(cdecom::self_distance(prepared_));
+    }
+    std::vector<SelfDistance> d;
+    {
+      py::gil_scoped_release nogil;
+      d = self_distance_batch(arms(c, radii_), caps_, thread_count(threads));
+    }
+    return py::cast(d);
+  }
+
+  MotionCheckResult check_motion(const py::handle& q0, const py::handle& q1, bool self_collision) {
     const Configurations a = configurations(q0, radii_.size()), b = configurations(q1, radii_.size());
     if (a.batch || b.batch) throw InputError("check_motion: q0 and q1 must each be one configuration of shape (3n,)");
     Arm from, to;
@@ -137,6 +155,7 @@ class Exact {
     fill_arm(b.row(0), radii_, to);
     MotionCheckOptions options;
     options.query = options_;
+    options.self_collision = self_collision;
     py::gil_scoped_release nogil;
     return cdecom::check_motion(from, to, caps_, object_, options);
   }
@@ -325,6 +344,27 @@ how far any point of the arm moves per unit of tau).)doc")
                std::to_string(r.clearance_bound) + ", queries=" + std::to_string(r.queries) + ")";
       });
 
+  py::class_<SelfDistance>(m, "SelfDistance", R"doc(
+Self-collision of one configuration (README "Self-collision"): collision (bool); distance, the least
+separation between sections the rule counts (0 when colliding, inf for one section); clearance, the
+signed gap of that pair; section_a < section_b (0-based); on_a, on_b the closest pair; exact (False
+only with flat caps when the closest pair sits at an end cap: distance is then a lower bound).)doc")
+      .def_readonly("collision", &SelfDistance::collision)
+      .def_readonly("distance", &SelfDistance::distance)
+      .def_readonly("clearance", &SelfDistance::clearance)
+      .def_readonly("section_a", &SelfDistance::section_a)
+      .def_readonly("section_b", &SelfDistance::section_b)
+      .def_property_readonly("on_a", [](const SelfDistance& d) { return Vec3(d.on_a); })
+      .def_property_readonly("on_b", [](const SelfDistance& d) { return Vec3(d.on_b); })
+      .def_readonly("exact", &SelfDistance::exact)
+      .def("__bool__", [](const SelfDistance& d) { return d.collision; })
+      .def("__float__", [](const SelfDistance& d) { return d.distance; })
+      .def("__repr__", [](const SelfDistance& d) {
+        return std::string("SelfDistance(collision=") + (d.collision ? "True" : "False") + ", distance=" +
+               std::to_string(d.distance) + ", sections=(" + std::to_string(d.section_a) + ", " +
+               std::to_string(d.section_b) + "))";
+      });
+
   py::class_<Exact>(m, "Exact", R"doc(
 The exact method: the arm solid (flat or round caps) against a mesh, no tessellation.
 
@@ -340,9 +380,12 @@ gives a bool / a Distance; m give a bool array / a DistanceBatch, computed over 
            "True iff the arm solid meets the object (touching counts); bool array for (m, 3n).")
       .def("distance", &Exact::distance, py::arg("q"), py::arg("threads") = 0,
            "Exact separation with the closest pair: Distance, or DistanceBatch for (m, 3n).")
-      .def("check_motion", &Exact::check_motion, py::arg("q0"), py::arg("q1"),
+      .def("self_distance", &Exact::self_distance, py::arg("q"), py::arg("threads") = 0,
+           "Self-collision between the arm's sections: SelfDistance, or a list of them for (m, 3n).")
+      .def("check_motion", &Exact::check_motion, py::arg("q0"), py::arg("q1"), py::arg("self_collision") = false,
            "Certified check of the straight motion q0 -> q1 in (kappa, s, phi) per section (phi not "
-           "wrapped): MotionCheck with collision, witness_tau, clearance_bound, queries, seconds.")
+           "wrapped): MotionCheck with collision, witness_tau, clearance_bound, queries, seconds; "
+           "self_collision=True also counts self-collision between sections.")
       .def_property_readonly("arm", &Exact::arm)
       .def_property_readonly("caps", &Exact::caps)
       .def_property_readonly("closed", &Exact::closed, "The object is a solid (containment counts).")

@@ -268,3 +268,32 @@ def test_check_motion_errors_raise_with_the_rule(sphere_scene):
     bad[1] = -0.1  # s1 < 0
     with pytest.raises(cdecom.InputError):
         exact.check_motion(q[0], bad)
+
+
+def u_turn(radius, lengths=(0.3, 0.2)):
+    """Section 1 straight up, section 2 a U-turn of the given radius (bend pi), section 3 straight
+    down beside section 1: backbones 2*radius apart."""
+    return np.array([0.0, lengths[0], 0.0, 1 / radius, math.pi * radius, 0.0, 0.0, lengths[1], 0.0])
+
+
+def test_self_distance_of_a_u_turn_is_the_known_gap():
+    arm = cdecom.Arm([0.02, 0.01, 0.01])
+    exact = cdecom.Exact(plane_mesh(0, 5.0), arm=arm)  # an object far away
+    d = exact.self_distance(u_turn(0.06))
+    assert not d and d.exact and (d.section_a, d.section_b) == (0, 2)
+    assert d.distance == pytest.approx(2 * 0.06 - 0.02 - 0.01, abs=1e-12)
+    assert np.linalg.norm(d.on_a - d.on_b) == pytest.approx(d.distance, abs=1e-12)
+    tight = exact.self_distance(u_turn(0.014))  # 2R = 0.028 < w1 + w3
+    assert tight.collision and tight.distance == 0
+    batch = exact.self_distance(np.array([u_turn(0.06), u_turn(0.014)]), threads=2)
+    assert [b.distance for b in batch] == [d.distance, 0.0]
+
+
+def test_check_motion_counts_self_collision_only_when_asked():
+    exact = cdecom.Exact(plane_mesh(0, 5.0), arm=cdecom.Arm([0.02, 0.01, 0.01]))
+    q0, q1 = u_turn(0.06), u_turn(0.014)  # the U-turn tightens until section 3 meets section 1
+    assert not exact.check_motion(q0, q1)
+    r = exact.check_motion(q0, q1, self_collision=True)
+    assert r.collision and 0 < r.witness_tau <= 1
+    q = q0 + r.witness_tau * (q1 - q0)
+    assert exact.self_distance(q).collision
