@@ -32,7 +32,10 @@ def main():
         results_dir = os.path.abspath(argv[k + 1])
         del argv[k:k + 2]
     build = argv[0] if argv else os.path.join(results.ROOT, "build")
-    files = sorted(glob.glob(os.path.join(results_dir, "validation", "validation-*-summary.csv")))
+    # Arm against object only: the self-collision runs (validation-self-*) have their own table
+    # (make_self_collision_table.py) and columns.
+    files = sorted(f for f in glob.glob(os.path.join(results_dir, "validation", "validation-*-summary.csv"))
+                   if not os.path.basename(f).startswith("validation-self-"))
     if not files:
         sys.exit("make_exactness_summary: no results/validation/*-summary.csv (run cdecom validate first)")
     columns = ["scene", "set", "caps", "method", "configs", "oracle_collide", "unresolved", "false_negative",
