@@ -171,7 +171,9 @@ def make(build, results_dir, raw, names=None, profile_name=None, profile=None):
     os.makedirs(tables, exist_ok=True)
     results.write_table(os.path.join(tables, "planning_summary"), COLUMNS, table, meta,
                         "Planning with OMPL: each method as the validity checker, motions certified or discrete; "
-                        "every returned path certified (self-collision off)")
+                        "every returned path certified (self-collision %s; with it on, every method's states and "
+                        "motions and the certification also count self-collision, by the exact self query)"
+                        % "/".join(sorted({row[4] for row in table})))
     results.write_atomically(os.path.join(tables, "planning_summary.records.json"), json.dumps(records, indent=1) + "\n")
     plot(rows, os.path.join(results_dir, "plots"))
     plot_breakdown(rows, os.path.join(results_dir, "plots"))
