@@ -27,8 +27,11 @@ namespace {
 
 // Triangle against the box centre c, half edge h: the 13 separating axes of Akenine-Möller's test
 // (the box's 3 axes, the triangle's normal, the 9 edge cross products). Touching counts as meeting,
+// and the box is grown by 1e-9 of the coordinates' size: a face lying exactly on a voxel boundary
+// (a wall at x = 0.30 with 1 cm voxels) must not be lost to rounding by the voxels on both sides,
 // so the voxel set stays conservative.
-bool triangle_meets_box(const Vec3& c, double h, const Vec3& a0, const Vec3& b0, const Vec3& c0) {
+bool triangle_meets_box(const Vec3& c, double h0, const Vec3& a0, const Vec3& b0, const Vec3& c0) {
+  const double h = h0 + 1e-9 * (h0 + c.cwiseAbs().maxCoeff());
   const Vec3 v[3] = {a0 - c, b0 - c, c0 - c};
   const Vec3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
   auto separated = [&](const Vec3& axis) {

@@ -146,3 +146,31 @@ TEST(FclOctree, NamesAndBadInput) {
   EXPECT_THROW(fine->set_configuration(bad), InputError);
   EXPECT_FALSE(fine->collide());
 }
+
+// The voxels cover the object, so whatever the capsule chain touches on the mesh it touches among
+// the voxels too: fcl-capsules:K collides ⇒ fcl-octree:R:K collides. On a 1 cm wall whose faces lie
+// exactly on voxel boundaries (x = 0.30, 0.31 with 10 and 5 mm voxels), open (one face removed)
+// so that no interior fill hides a lost surface voxel: rounding once dropped those faces from the
+// voxels on both sides, and capsules went through the wall unseen.
+TEST(FclOctree, CoversWhatTheCapsuleChainTouchesOnAWallOnVoxelBoundaries) {
+  TriangleMesh wall = make_box(Vec3(0.30, -1.0, 0.0), Vec3(0.31, 1.0, 1.1));
+  wall.triangles.resize(wall.triangles.size() - 2);  // open: surface voxels only
+  std::mt19937_64 g(20261216);
+  for (const char* spec : {"fcl-octree:10:16", "fcl-octree:5:16"}) {
+    auto oct = make_method(spec, CapModel::round);
+    auto caps = make_method("fcl-capsules:16", CapModel::round);
+    oct->prepare(wall);
+    caps->prepare(wall);
+    int touching = 0;
+    for (int c = 0; c < 400; ++c) {
+      const Arm arm = random_arm(g);
+      caps->set_configuration(arm);
+      if (!caps->collide()) continue;
+      ++touching;
+      oct->set_configuration(arm);
+      EXPECT_TRUE(oct->collide()) << spec << " configuration " << c;
+      EXPECT_EQ(*oct->distance(), 0.0) << spec << " configuration " << c;
+    }
+    EXPECT_GT(touching, 40) << spec << ": too few configurations reach the wall to test anything";
+  }
+}
