@@ -65,7 +65,7 @@ MotionCheckResult check_motion(const Arm& q0, const Arm& q1, CapModel caps, cons
     if (c.distance < least) least = c.distance, least_tau = tau;
     return c;
   };
-  // c(τ) > t, for the arm prepared at τ (the self half first: it is exact and cheap to compare).
+  // c(τ) > t, for the arm prepared at τ: the self half (when asked), then the environment, early exit.
   auto above = [&](double t) {
     ++result.queries;
     if (options.self_collision && !(0.5 * self_distance(prepared).distance > t)) return false;
