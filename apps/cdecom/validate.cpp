@@ -326,14 +326,20 @@ int validate(int argc, char** argv) {
       {"oracle_seconds", oracle_seconds},
       {"methods", meta_methods}};
 
-  std::filesystem::create_directories(out_dir);
-  const std::string stem = out_dir + "/validation-" + scene.name + "-" + spec.name + "-" + to_string(caps);
-  write_file_atomically(stem + ".csv", rows.str());
-  write_file_atomically(stem + "-summary.csv", csv.str());
-  write_file_atomically(stem + "-summary.md", md.str());
-  write_file_atomically(stem + "-summary.meta.json", meta.dump(2) + "\n");
-  std::fputs(md.str().c_str(), stdout);
+  write_validation_run(out_dir, "validation-" + scene.name + "-" + spec.name + "-" + to_string(caps), rows.str(),
+                       csv.str(), md.str(), meta);
   return 0;
+}
+
+void write_validation_run(const std::string& out_dir, const std::string& stem_name, const std::string& rows,
+                          const std::string& summary_csv, const std::string& summary_md, const nlohmann::json& meta) {
+  std::filesystem::create_directories(out_dir);
+  const std::string stem = out_dir + "/" + stem_name;
+  write_file_atomically(stem + ".csv", rows);
+  write_file_atomically(stem + "-summary.csv", summary_csv);
+  write_file_atomically(stem + "-summary.md", summary_md);
+  write_file_atomically(stem + "-summary.meta.json", meta.dump(2) + "\n");
+  std::fputs(summary_md.c_str(), stdout);
 }
 
 }  // namespace cdecom::cli

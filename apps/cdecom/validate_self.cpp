@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,7 +15,6 @@
 #include "cdecom/error.h"
 #include "cdecom/groundtruth/self_oracle.h"
 #include "cdecom/io/arm_description.h"
-#include "cdecom/io/atomic_file.h"
 #include "cdecom/io/random_configurations.h"
 #include "cdecom/io/scene.h"
 #include "cdecom/query/self_collision.h"
@@ -128,14 +126,9 @@ int validate_self(const Options& opts, CapModel caps, const ConfigurationSetSpec
   provenance["set_seconds"] = set_seconds;
   provenance["oracle_seconds"] = oracle_seconds;
   provenance["exact_seconds"] = exact_seconds;
-  const std::string out_dir = opts.get("--out-dir", "results/validation");
-  std::filesystem::create_directories(out_dir);
-  const std::string stem = out_dir + "/validation-self-" + arm_name + "-" + spec.name + "-" + to_string(caps);
-  write_file_atomically(stem + ".csv", rows.str());
-  write_file_atomically(stem + "-summary.csv", csv.str());
-  write_file_atomically(stem + "-summary.md", md.str());
-  write_file_atomically(stem + "-summary.meta.json", provenance.dump(2) + "\n");
-  std::fputs(md.str().c_str(), stdout);
+  write_validation_run(opts.get("--out-dir", "results/validation"),
+                       "validation-self-" + arm_name + "-" + spec.name + "-" + to_string(caps), rows.str(), csv.str(),
+                       md.str(), provenance);
   return 0;
 }
 

@@ -4,12 +4,18 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <string>
 
 #include "cdecom/arm.h"
 #include "cdecom/groundtruth/configuration_sets.h"
 #include "options.h"
 
 namespace cdecom::cli {
+
+// The four files of one validation run, each atomically: STEM.csv (per configuration),
+// STEM-summary.{csv,md,meta.json}; the Markdown summary is also printed. Shared by both validations.
+void write_validation_run(const std::string& out_dir, const std::string& stem_name, const std::string& rows,
+                          const std::string& summary_csv, const std::string& summary_md, const nlohmann::json& meta);
 
 // provenance: git revision, date, machine (filled by validate.cpp), copied into the .meta.json.
 int validate_self(const Options& opts, CapModel caps, const ConfigurationSetSpec& spec, std::uint64_t seed,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "cdecom/motion/motion_bound.h"
@@ -42,6 +43,9 @@ MotionCheckResult check_motion(const Arm& q0, const Arm& q1, CapModel caps, cons
   Arm q, qa, qb;
   double least = std::numeric_limits<double>::infinity(), least_tau = 0;
   int hint = -1;  // the last environment witness: the next search starts there (query/distance_hint.h)
+  // The self query of the arm prepared last, when the threshold test already made it (else unset):
+  // a midpoint that fails the test needs it again for its exact clearance.
+  std::optional<SelfDistance> self_here;
   struct Clearance {
     bool collision;
     double distance;
@@ -50,6 +54,11 @@ MotionCheckResult check_motion(const Arm& q0, const Arm& q1, CapModel caps, cons
   auto prepare = [&](double tau) {
     interpolate(q0, q1, tau, q);
     prepare_arm(q, caps, prepared);
+    self_here.reset();
+  };
+  auto self_query = [&]() -> const SelfDistance& {
+    if (!self_here) self_here = self_distance(prepared);
+    return *self_here;
   };
   // c(τ) exactly, for the arm prepared at τ.
   auto clearance = [&](double tau) {
@@ -59,7 +68,7 @@ MotionCheckResult check_motion(const Arm& q0, const Arm& q1, CapModel caps, cons
     Clearance c{d.collision, d.distance, false};
     if (options.self_collision && !c.collision) {
       // Half the self gap: it may shrink at twice the rate M bounds (header comment).
-      const SelfDistance s = self_distance(prepared);
+      const SelfDistance& s = self_query();
       if (s.collision || 0.5 * s.distance < c.distance) c = {s.collision, 0.5 * s.distance, true};
     }
     if (c.distance < least) least = c.distance, least_tau = tau;
@@ -68,7 +77,7 @@ MotionCheckResult check_motion(const Arm& q0, const Arm& q1, CapModel caps, cons
   // c(τ) > t, for the arm prepared at τ: the self half (when asked), then the environment, early exit.
   auto above = [&](double t) {
     ++result.queries;
-    if (options.self_collision && !(0.5 * self_distance(prepared).distance > t)) return false;
+    if (options.self_collision && !(0.5 * self_query().distance > t)) return false;
     return clearance_above(prepared, object, t, options.query);
   };
   Clearance last{false, 0, false};
