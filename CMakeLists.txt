@@ -56,7 +56,8 @@ if(CDECOM_SANITIZE OR CDECOM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(CDECOM_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage-ignorelist.txt)
 endif()
 
 # Where scripts/fetch-datasets caches the paper's meshes (ignored by git).

@@ -20,17 +20,20 @@ void parallel_blocks(std::size_t n, unsigned threads, Body body) {
   }
   const std::size_t block = (n + t - 1) / t;
   std::vector<std::exception_ptr> errors(t);
+  auto run = [&](unsigned i) {
+    try {
+      const std::size_t lo = i * block, hi = std::min(n, lo + block);
+      for (std::size_t k = lo; k < hi; ++k) body(k);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  };
+  // The calling thread takes block 0, so a batch starts t - 1 threads, not t (a thread's start
+  // and stack cost tens of microseconds, more than a small batch's queries).
   std::vector<std::thread> pool;
-  pool.reserve(t);
-  for (unsigned i = 0; i < t; ++i)
-    pool.emplace_back([&, i] {
-      try {
-        const std::size_t lo = i * block, hi = std::min(n, lo + block);
-        for (std::size_t k = lo; k < hi; ++k) body(k);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    });
+  pool.reserve(t - 1);
+  for (unsigned i = 1; i < t; ++i) pool.emplace_back(run, i);
+  run(0);
   for (auto& th : pool) th.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
