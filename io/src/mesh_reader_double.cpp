@@ -134,9 +134,11 @@ DoubleFormat double_format_for(const std::string& path, std::string_view head, s
     for (int i = 3; i >= 0; --i) n = (n << 8) | static_cast<unsigned char>(head[80 + i]);
     if (84 + 50 * static_cast<std::uint64_t>(n) == file_size) return DoubleFormat::none;
   }
-  std::size_t i = 0;
-  while (i < head.size() && is_space(head[i])) ++i;
-  return head.substr(i, 5) == "solid" ? DoubleFormat::stl_ascii : DoubleFormat::none;
+  // Everything else is ours, as ASCII (a file that is not one gets our error): assimp would take a
+  // 'solid' after any run of spaces as ASCII too, and its ASCII reader leaks on malformed input
+  // (found by fuzz_mesh_stl), so it reads binary STL only.
+  (void)head;
+  return DoubleFormat::stl_ascii;
 }
 
 PolygonSoup read_obj(std::string_view data, const std::string& name) {
@@ -521,6 +523,10 @@ PolygonSoup read_stl_ascii(std::string_view data, const std::string& name) {
       in_solid = true;
       ++soup.meshes;
       tokens.skip_line();  // the solid's name
+    } else if (!in_solid && soup.meshes == 0) {
+      fail(name, tokens.line(), "expected 'solid', got " + quoted(t) + " (an ASCII STL starts with 'solid'; a binary "
+           "STL has 84 + 50n bytes for the n triangles its header counts, and this file's " +
+           std::to_string(data.size()) + " bytes are not that)");
     } else if (!in_solid) {
       fail(name, tokens.line(), "expected 'solid', got " + quoted(t));
     } else if (t == "endsolid") {

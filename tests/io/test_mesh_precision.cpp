@@ -142,6 +142,12 @@ TEST(MeshPrecision, BinaryPlyFloatIsTheStoredFloatAndBinaryStlStaysWithAssimp) {
   const LoadedMesh b = load_mesh(write_file("tri-binary.stl", stl));
   EXPECT_EQ(b.reader, "assimp");
   EXPECT_EQ(b.mesh.triangles.size(), 1u);
+  // ASCII after a long run of leading spaces (more than the 84 bytes the binary rule looks at).
+  const std::string padded = std::string(124, ' ') + "solid t\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+                             "   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid t\n";
+  const LoadedMesh sp = load_mesh(write_file("tri-spaces.stl", padded));
+  EXPECT_EQ(sp.reader, "cdecom stl (ascii)");
+  EXPECT_EQ(sp.mesh.triangles.size(), 1u);
   // "solid" at the start of a binary STL's header does not make it ASCII: the size decides.
   stl.replace(0, 5, "solid");
   EXPECT_EQ(load_mesh(write_file("tri-binary-solid.stl", stl)).reader, "assimp");
@@ -160,6 +166,12 @@ TEST(MeshPrecision, BadDoubleReaderInputNamesTheLineAndRule) {
                      {"tri.stl", "line 6", "at least 3 vertices (got 2)"});
   expect_input_error([] { load_mesh(write_file("junk.stl", "solid x\nfacet normal 0 0 1\nbanana\n")); },
                      {"junk.stl", "line 3", "unexpected 'banana'"});
+  // Neither ASCII nor binary by size: our error, never assimp's ASCII reader (which leaks on
+  // malformed input: fuzz_mesh_stl's finding was 124 spaces, then a broken solid).
+  expect_input_error([] { load_mesh(write_file("neither.stl", std::string(90, 'x'))); },
+                     {"neither.stl", "line 1", "an ASCII STL starts with 'solid'", "84 + 50n bytes", "90 bytes"});
+  expect_input_error([] { load_mesh(write_file("spaces.stl", std::string(124, ' ') + "solid bi \n outer loop\n")); },
+                     {"spaces.stl", "line 3", "the file ends inside a facet"});
   std::string ply = as_binary_ply(triangle_at(0.5), false, true);
   ply.resize(ply.size() - 6);  // cut inside the face's indices
   expect_input_error([&] { load_mesh(write_file("cut.ply", ply)); }, {"cut.ply", "binary body ends inside element 'face' 0"});

@@ -34,7 +34,8 @@ struct PolygonSoup {
 enum class DoubleFormat { none, obj, off, ply, stl_ascii };
 
 // Which double reader handles a file, from its extension and (STL) its first bytes and size:
-// none means assimp reads it (binary STL, Collada, glTF, ...).
+// none means assimp reads it (binary STL, by its size 84 + 50n; Collada, glTF, ...). Every other
+// .stl goes to the ASCII reader, whose error names both rules when it is neither.
 DoubleFormat double_format_for(const std::string& path, std::string_view head, std::size_t file_size);
 
 PolygonSoup read_obj(std::string_view data, const std::string& name);
