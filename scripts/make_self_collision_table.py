@@ -1,11 +1,14 @@
 #!/usr/bin/python3
 """Self-collision results for the default arm (motion-and-planning.md §4; README "Self-collision"):
   1. cdecom validate --self-collision, both caps, random:10000 and near:2000 at bands 1e-3 and 1e-6
-     (exact against the self oracle) -> RESULTS/validation/validation-self-*;
+     (exact and the baselines' self versions against the self oracle) -> RESULTS/validation/validation-self-*;
   2. bench_exact's arc-arc kernel and whole-arm self queries -> RESULTS/raw/PROFILE/self_collision.json;
   3. RESULTS/tables/self_collision.{csv,md,tex,meta.json}: per cap model, the share of random
      configurations that self-collide per section pair (the pair of the closest colliding pair),
-     misclassified and unresolved counts against the oracle, and median query times.
+     misclassified and unresolved counts against the oracle, and median query times;
+  4. RESULTS/tables/self_collision_methods.{csv,md,tex,meta.json}: per cap model and method (exact,
+     capsule chains and tessellations at several resolutions), false alarms and misses per set and
+     the median time of one self query (set_configuration + self_collide) on the random set.
 Usage: make_self_collision_table.py --build BUILD [--profile default] [--results RESULTS]
 Timed steps run one after another; every file is written atomically.
 """
@@ -27,6 +30,17 @@ COLUMNS = ["caps", "configs", "self_colliding", "share_pct", "pair_1_2", "pair_2
            "self_collide_median_us", "self_distance_median_us", "arc_arc_kernel_median_us"]
 
 
+# The baselines' self versions per profile (fcl-octree's is its capsule chain's: not repeated).
+# fcl-mesh builds per-section FCL models per query (tens of ms at 2000 triangles per section), so
+# the default profile keeps its coarsest resolution.
+METHODS = {"smoke": ["exact", "fcl-capsules:4", "fcl-capsules:16", "fcl-mesh:500"],
+           "default": ["exact", "fcl-capsules:4", "fcl-capsules:16", "fcl-capsules:64", "fcl-mesh:500"],
+           "full": ["exact", "fcl-capsules:4", "fcl-capsules:16", "fcl-capsules:64", "fcl-mesh:500", "fcl-mesh:2000",
+                    "fcl-mesh:8000"]}
+METHOD_COLUMNS = ["caps", "method", "fp_random", "fn_random", "fp_near_1e-3", "fn_near_1e-3", "fp_near_1e-6",
+                  "fn_near_1e-6", "conservative_flat", "median_us_random"]
+
+
 def fmt(v):
     return "" if v is None else "%.3g" % v
 
@@ -45,11 +59,13 @@ def main():
             sys.exit(2)
     vdir = os.path.join(args.results, "validation")
     os.makedirs(vdir, exist_ok=True)
+    methods = METHODS.get(args.profile, METHODS["default"])
     for caps in ("flat", "round"):
         for spec, _ in SETS:
-            print("make_self_collision_table: validate --self-collision %s %s" % (spec, caps), file=sys.stderr, flush=True)
+            print("make_self_collision_table: validate --self-collision %s %s (%s)" % (spec, caps, ", ".join(methods)),
+                  file=sys.stderr, flush=True)
             subprocess.run([cdecom, "validate", "--self-collision", "--arm", ARM, "--set", spec, "--caps", caps,
-                            "--out-dir", vdir], check=True, stdout=subprocess.DEVNULL)
+                            "--methods", ",".join(methods), "--out-dir", vdir], check=True, stdout=subprocess.DEVNULL)
     raw_dir = os.path.join(args.results, "raw", args.profile)
     os.makedirs(raw_dir, exist_ok=True)
     raw = os.path.join(raw_dir, "self_collision.json")
@@ -63,7 +79,7 @@ def main():
     with open(raw) as f:
         medians = {b["run_name"]: b.get("median_us") for b in json.load(f)["benchmarks"]
                    if b.get("aggregate_name") == "median"}
-    rows = []
+    rows, method_rows = [], []
     for caps in ("flat", "round"):
         per = list(csv.DictReader(open(os.path.join(vdir, "validation-self-octarm-like-random10000-%s.csv" % caps))))
         pairs = {}
@@ -71,8 +87,14 @@ def main():
             if r["exact_collision"] == "1":
                 key = "%s-%s" % (r["section_a"], r["section_b"])
                 pairs[key] = pairs.get(key, 0) + 1
-        summary = {tag: next(csv.DictReader(open(os.path.join(
-            vdir, "validation-self-octarm-like-%s-%s-summary.csv" % (tag, caps))))) for _, tag in SETS}
+        per_method = {tag: {r["method"]: r for r in csv.DictReader(open(os.path.join(
+            vdir, "validation-self-octarm-like-%s-%s-summary.csv" % (tag, caps))))} for _, tag in SETS}
+        summary = {tag: per_method[tag]["exact"] for _, tag in SETS}
+        for m in methods:
+            r = {tag: per_method[tag][m] for _, tag in SETS}
+            method_rows.append([caps, m] + [int(r[t][k]) for _, t in SETS for k in ("false_positives", "false_negatives")]
+                               + [sum(int(r[t]["conservative_flat"]) for _, t in SETS),
+                                  fmt(float(r["random10000"]["median_us"]))])
         colliding = sum(pairs.values())
         rows.append([caps, len(per), colliding, fmt(100.0 * colliding / len(per)), pairs.get("1-2", 0),
                      pairs.get("2-3", 0), pairs.get("1-3", 0)]
@@ -96,7 +118,18 @@ def main():
                         "misclassified and unresolved configurations per set (unresolved flat-cap rows are contacts "
                         "at a flat end cap, where the exact query gives a conservative lower bound); median "
                         "single-shot times in microseconds (this machine; the sidecar records the load)")
+    meta = dict(meta, source="cdecom validate --self-collision --methods %s (random:10000, near:2000 at 1e-3 and "
+                "1e-6, seed 2012)" % ",".join(methods),
+                timing="median over the random set of set_configuration + self_collide, one query at a time, "
+                       "one method after another (validate_self.cpp)")
+    results.write_table(os.path.join(tables, "self_collision_methods"), METHOD_COLUMNS, method_rows, meta,
+                        "Self-collision per method against the self oracle (default arm): false alarms (fp) and "
+                        "misses (fn) per set, the exact query's conservative flat-cap answers (at a cap disc; not "
+                        "counted as misclassified), and the median time of one self query in microseconds. "
+                        "Capsule chains: K capsules per section; fcl-mesh: N triangles per section, per-section "
+                        "FCL models of the counted triangles built per query (surfaces only)")
     print(open(os.path.join(tables, "self_collision.md")).read())
+    print(open(os.path.join(tables, "self_collision_methods.md")).read())
 
 
 if __name__ == "__main__":

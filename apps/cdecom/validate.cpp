@@ -35,6 +35,17 @@
 
 namespace cdecom::cli {
 
+std::vector<std::string> method_list(const std::string& names) {
+  std::vector<std::string> out;
+  std::stringstream ss(names);
+  for (std::string m; std::getline(ss, m, ',');) {
+    if (m.empty()) throw InputError("--methods: empty method name in '" + names + "'");
+    if (std::find(out.begin(), out.end(), m) != out.end()) throw InputError("--methods: '" + m + "' given twice");
+    out.push_back(m);
+  }
+  return out;
+}
+
 namespace {
 
 const char* kUsage = R"(Usage:
@@ -183,16 +194,7 @@ int validate(int argc, char** argv) {
     return validate_self(self_opts, caps, spec, seed, threads, oracle_options.tolerance_rel, provenance);
   }
   if (opts.has("--arm")) throw InputError("validate: --arm is only for --self-collision (otherwise the scene's arm)");
-  std::vector<std::string> method_names;
-  {
-    std::stringstream ss(opts.require("--methods"));
-    for (std::string m; std::getline(ss, m, ',');) {
-      if (m.empty()) throw InputError("--methods: empty method name in '" + opts.get("--methods") + "'");
-      if (std::find(method_names.begin(), method_names.end(), m) != method_names.end())
-        throw InputError("--methods: '" + m + "' given twice");
-      method_names.push_back(m);
-    }
-  }
+  const std::vector<std::string> method_names = method_list(opts.require("--methods"));
   std::vector<std::unique_ptr<Method>> methods;
   for (const std::string& m : method_names) methods.push_back(make_method(m, caps));  // InputError early
   const std::string out_dir = opts.get("--out-dir", "results/validation");

@@ -15,9 +15,12 @@ const double kPi = std::acos(-1.0);
 // Where the generator writes: appending a new mesh (vertices and triangles), or overwriting the
 // vertices of an existing one in the same order (triangles == nullptr).
 struct Sink {
+  Sink(std::vector<Vec3>& v, std::vector<std::array<int, 3>>* t) : vertices(v), triangles(t) {}
   std::vector<Vec3>& vertices;
   std::vector<std::array<int, 3>>* triangles;
   std::size_t cursor = 0;
+  std::vector<TriangleSpan>* spans = nullptr;  // when asked: each new triangle's span is `at`
+  TriangleSpan at;
 
   int put(const Vec3& p) {
     if (triangles) {
@@ -30,6 +33,7 @@ struct Sink {
   }
   void triangle(int a, int b, int c) {
     if (triangles) triangles->push_back({a, b, c});
+    if (spans) spans->push_back(at);
   }
 };
 
@@ -108,6 +112,8 @@ void generate(const Arm& arm, const TessellationLayout& layout, Sink& out) {
     offset -= sec.phi;
     const int rings = layout.rings[i];
     const Frame& F = frames.start[i];
+    const int section = static_cast<int>(i);
+    out.at = {section, 0, 0};
     int ring;
     if (layout.caps == CapModel::flat && previous_end >= 0 && arm.sections[i - 1].w == sec.w) {
       ring = previous_end;  // same radius: the previous section's end ring is this one's start
@@ -121,15 +127,19 @@ void generate(const Arm& arm, const TessellationLayout& layout, Sink& out) {
         // Radius step: the annulus in H_{i−1} belongs to the larger cap (design note §2 "Joints").
         // From the previous ring to this one it faces +z when the previous section is the larger
         // one and −z otherwise, which is outward in both cases.
+        if (arm.sections[i - 1].w > sec.w) out.at = {section - 1, 1, 1};
         connect(out, previous_end, ring, m);
+        out.at = {section, 0, 0};
       }
     }
     for (int j = 1; j <= rings; ++j) {
       const Frame G = F * arc_transform(sec.kappa, sec.s * j / rings);
+      out.at = {section, double(j - 1) / rings, double(j) / rings};
       const int next = add_ring(out, G, sec.w, m, offset);
       connect(out, ring, next, m);
       ring = next;
     }
+    out.at = {section, 1, 1};
     if (layout.caps == CapModel::round) {
       hemisphere(out, frames.tip[i], sec.w, m, offset, ring, layout.cap_bands, 1.0);
     } else if (i + 1 == arm.sections.size()) {
@@ -190,6 +200,18 @@ void update_tessellation(const Arm& arm, const TessellationLayout& layout, std::
   Sink out{vertices, nullptr};
   generate(arm, layout, out);
   if (out.cursor != vertices.size()) throw std::logic_error("update_tessellation: mesh larger than its layout");
+}
+
+std::vector<TriangleSpan> tessellation_spans(const TessellationLayout& layout) {
+  // The spans depend on the layout only: any valid configuration of it gives them (a straight arm).
+  Arm straight;
+  for (double w : layout.radii) straight.sections.push_back(Section{0, 1, 0, w});
+  TriangleMesh mesh;
+  std::vector<TriangleSpan> spans;
+  Sink out{mesh.vertices, &mesh.triangles};
+  out.spans = &spans;
+  generate(straight, layout, out);
+  return spans;
 }
 
 TriangleMesh tessellate_arm(const Arm& arm, CapModel caps, int n) {

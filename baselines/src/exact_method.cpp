@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "cdecom/query/self_collision.h"
+
 namespace cdecom {
 
 ExactMethod::ExactMethod(CapModel caps, Traversal traversal) : caps_(caps) { options_.traversal = traversal; }
@@ -28,6 +30,10 @@ Method::Answer ExactMethod::collide_and_distance() {
   a.distance = d.distance;
   return a;
 }
+
+std::optional<bool> ExactMethod::self_collide() { return cdecom::self_collide(arm_); }
+
+std::optional<double> ExactMethod::self_distance() { return cdecom::self_distance(arm_).distance; }
 
 std::size_t ExactMethod::model_bytes() const { return arm_.bytes(); }
 

@@ -13,6 +13,8 @@ class ExactMethod final : public Method {
   bool collide() override;
   std::optional<double> distance() override;
   Answer collide_and_distance() override;  // one distance() query: its collision is collide()'s
+  std::optional<bool> self_collide() override;      // core query/self_collision.h
+  std::optional<double> self_distance() override;
   std::size_t model_bytes() const override;
   std::size_t object_bytes() const override;
 

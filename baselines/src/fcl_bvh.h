@@ -25,22 +25,32 @@ using FclBvh = FclModel<fcl::OBBRSS<double>>;
 
 // A new model built from scratch (beginModel/addSubModel/endModel, top-down split). nullptr for a
 // mesh without triangles (FCL cannot build an empty model).
-template <typename BV>
-std::shared_ptr<FclModel<BV>> make_fcl_model(const TriangleMesh& mesh) {
-  if (mesh.triangles.empty()) return nullptr;
+// The triangles as FCL's, for make_fcl_model (a subset of a mesh's triangles may be given).
+inline std::vector<fcl::Triangle> fcl_triangles(const std::vector<std::array<int, 3>>& in) {
   std::vector<fcl::Triangle> triangles;
-  triangles.reserve(mesh.triangles.size());
-  for (const auto& t : mesh.triangles)
+  triangles.reserve(in.size());
+  for (const auto& t : in)
     triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2]));
+  return triangles;
+}
+
+template <typename BV>
+std::shared_ptr<FclModel<BV>> make_fcl_model(const std::vector<Vec3>& vertices, const std::vector<fcl::Triangle>& triangles) {
+  if (triangles.empty()) return nullptr;
   auto model = std::make_shared<FclModel<BV>>();
   // cdecom's Vec3 is FCL's Vector3<double> (both Eigen::Vector3d): the vertices go in unconverted.
-  int status = model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(mesh.vertices.size()));
-  if (status == fcl::BVH_OK) status = model->addSubModel(mesh.vertices, triangles);
+  int status = model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
+  if (status == fcl::BVH_OK) status = model->addSubModel(vertices, triangles);
   if (status == fcl::BVH_OK) status = model->endModel();
   if (status != fcl::BVH_OK)
-    throw InputError("FCL could not build a BVH of " + std::to_string(mesh.triangles.size()) +
+    throw InputError("FCL could not build a BVH of " + std::to_string(triangles.size()) +
                      " triangles (BVH status " + std::to_string(status) + ")");
   return model;
+}
+
+template <typename BV>
+std::shared_ptr<FclModel<BV>> make_fcl_model(const TriangleMesh& mesh) {
+  return make_fcl_model<BV>(mesh.vertices, fcl_triangles(mesh.triangles));
 }
 
 inline std::shared_ptr<FclBvh> make_fcl_bvh(const TriangleMesh& mesh) { return make_fcl_model<fcl::OBBRSS<double>>(mesh); }

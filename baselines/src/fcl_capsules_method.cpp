@@ -34,6 +34,9 @@ class FclCapsulesMethod final : public Method {
     return object_ ? chain_.distance(object_.get()) : std::numeric_limits<double>::infinity();
   }
 
+  std::optional<bool> self_collide() override { return chain_.self_collides(); }
+  std::optional<double> self_distance() override { return chain_.self_distance(); }
+
   std::size_t model_bytes() const override { return chain_.bytes(); }
   std::size_t object_bytes() const override { return fcl_bvh_bytes(object_.get()); }
 

@@ -133,6 +133,9 @@ class FclOctreeMethod final : public Method {
     return octree_ ? chain_.distance(octree_.get()) : std::numeric_limits<double>::infinity();
   }
 
+  std::optional<bool> self_collide() override { return chain_.self_collides(); }
+  std::optional<double> self_distance() override { return chain_.self_distance(); }
+
   std::size_t model_bytes() const override { return chain_.bytes(); }
   std::size_t object_bytes() const override { return map_ ? map_->memoryUsage() + sizeof(fcl::OcTree<double>) : 0; }
 

@@ -195,25 +195,15 @@ class MethodObject {
   }
 
   py::object collide(const py::handle& q) {
-    const Configurations c = start(q);
-    if (!c.batch) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      fill_arm(c.row(0), radii_, scratch_);
-      method_->set_configuration(scratch_);
-      return py::bool_(method_->collide());
-    }
-    std::vector<std::uint8_t> hits(c.count);
-    {
-      py::gil_scoped_release nogil;
-      std::lock_guard<std::mutex> lock(mutex_);
-      const std::vector<Arm> a = arms(c, radii_);
-      validate_arms(a, caps_);
-      for (std::size_t k = 0; k < a.size(); ++k) {
-        method_->set_configuration(a[k]);
-        hits[k] = method_->collide();
-      }
-    }
-    return bool_array(hits);
+    return verdicts(q, [this] { return method_->collide(); });
+  }
+
+  // Method::self_collide (the rule of README "Self-collision" on the method's own arm model).
+  py::object self_collide(const py::handle& q) {
+    if (!method_->self_collide())
+      throw InputError("Method '" + method_->name() + "' has no self-collision version (those that do: exact, "
+                       "fcl-capsules, fcl-octree, fcl-mesh)");
+    return verdicts(q, [this] { return *method_->self_collide(); });
   }
 
   py::object distance(const py::handle& q) {
@@ -227,17 +217,10 @@ class MethodObject {
     }
     py::array_t<double> out(static_cast<py::ssize_t>(c.count));
     double* o = out.mutable_data();
-    {
-      py::gil_scoped_release nogil;
-      std::lock_guard<std::mutex> lock(mutex_);
-      const std::vector<Arm> a = arms(c, radii_);
-      validate_arms(a, caps_);
-      for (std::size_t k = 0; k < a.size(); ++k) {
-        method_->set_configuration(a[k]);
-        const std::optional<double> d = method_->distance();
-        o[k] = d ? *d : std::numeric_limits<double>::quiet_NaN();
-      }
-    }
+    each(c, [&](std::size_t k) {
+      const std::optional<double> d = method_->distance();
+      o[k] = d ? *d : std::numeric_limits<double>::quiet_NaN();
+    });
     return std::move(out);
   }
 
@@ -248,6 +231,34 @@ class MethodObject {
   std::size_t object_bytes() const { return method_->object_bytes(); }
 
  private:
+  // One bool, or a bool array for an (m, 3n) batch (one configuration after another, GIL released).
+  template <class Verdict>
+  py::object verdicts(const py::handle& q, Verdict verdict) {
+    const Configurations c = start(q);
+    if (!c.batch) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      fill_arm(c.row(0), radii_, scratch_);
+      method_->set_configuration(scratch_);
+      return py::bool_(verdict());
+    }
+    std::vector<std::uint8_t> hits(c.count);
+    each(c, [&](std::size_t k) { hits[k] = verdict(); });
+    return bool_array(hits);
+  }
+
+  // Sets each configuration of a batch in turn and calls fn(k) after it, with the GIL released.
+  template <class Fn>
+  void each(const Configurations& c, Fn fn) {
+    py::gil_scoped_release nogil;
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::vector<Arm> a = arms(c, radii_);
+    validate_arms(a, caps_);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      method_->set_configuration(a[k]);
+      fn(k);
+    }
+  }
+
   Configurations start(const py::handle& q) {
     if (!prepared_) throw InputError("Method '" + method_->name() + "': call prepare(scene_or_mesh) first");
     return configurations(q, radii_.size());
@@ -406,6 +417,9 @@ this thread with the GIL released (a method instance is stateful; only Exact run
       }, py::arg("object"), py::arg("arm") = py::none())
       .def("collide", &MethodObject::collide, py::arg("q"))
       .def("distance", &MethodObject::distance, py::arg("q"))
+      .def("self_collide", &MethodObject::self_collide, py::arg("q"),
+           "Self-collision in the method's own model of the arm (exact, fcl-capsules, fcl-octree, fcl-mesh); "
+           "a bool, or a bool array for (m, 3n). ValueError for a method without a self version.")
       .def_property_readonly("name", &MethodObject::name)
       .def_property_readonly("caps", &MethodObject::caps)
       .def_property_readonly("prepared", &MethodObject::prepared)

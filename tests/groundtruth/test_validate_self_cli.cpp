@@ -1,6 +1,6 @@
 // `cdecom validate --self-collision`: the files, one row per configuration, exact agreeing with
 // the self oracle on a random and a near-contact set (round caps: no misclassification, nothing
-// unresolved), and exit status 2 on bad input.
+// unresolved), the baselines' self versions scored beside it, and exit status 2 on bad input.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -35,7 +35,7 @@ TEST(ValidateSelfCli, RandomAndNearContactAgree) {
     ASSERT_EQ(summary.size(), 2u);
     EXPECT_EQ(summary[0],
               "method,configs,oracle_collide,oracle_free,unresolved,agree,false_positives,false_negatives,"
-              "conservative_flat,bracket_misses,seconds");
+              "conservative_flat,bracket_misses,seconds,median_us");
     std::stringstream ss(summary[1]);
     std::vector<std::string> f;
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
@@ -52,13 +52,49 @@ TEST(ValidateSelfCli, RandomAndNearContactAgree) {
   }
 }
 
+TEST(ValidateSelfCli, BaselinesScoredBesideExact) {
+  const std::string dir = (scratch_dir() / "validation-self-methods").string();
+  const CommandResult r = run_command(cdecom_bin() + " validate --self-collision --arm " + kArm +
+                                      " --set near:40:1e-3 --caps round --seed 5 --methods exact,fcl-capsules:4,fcl-mesh:500"
+                                      " --out-dir " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string stem = dir + "/validation-self-octarm-like-near40-1e-3-round";
+  const auto summary = lines(slurp(stem + "-summary.csv"));
+  ASSERT_EQ(summary.size(), 4u);
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    return f;
+  };
+  const auto exact = fields(summary[1]), capsules = fields(summary[2]), mesh = fields(summary[3]);
+  EXPECT_EQ(exact[0], "exact");
+  EXPECT_EQ(capsules[0], "fcl-capsules:4");
+  EXPECT_EQ(mesh[0], "fcl-mesh:500");
+  EXPECT_EQ(exact[1], exact[5]) << "exact agrees on every configuration";
+  // agree + FP + FN covers every resolved configuration, for each method.
+  for (const auto& f : {capsules, mesh}) {
+    ASSERT_EQ(f.size(), 12u);
+    EXPECT_EQ(std::stoul(f[5]) + std::stoul(f[6]) + std::stoul(f[7]), std::stoul(f[1]) - std::stoul(f[4])) << f[0];
+    EXPECT_GT(std::stod(f[11]), 0) << f[0];  // a median time
+  }
+  // The inscribed tessellation misses the near set's shallow contacts (depth ≤ 1e-3·w).
+  EXPECT_GT(std::stoul(mesh[7]), 0u);
+  // One verdict column per baseline after the exact ones.
+  const auto rows = lines(slurp(stem + ".csv"));
+  EXPECT_NE(rows[0].find(",outcome,fcl-capsules:4,fcl-mesh:500"), std::string::npos) << rows[0];
+  EXPECT_EQ(rows.size(), std::stoul(exact[1]) + 1);  // near sets keep the configurations they reach
+}
+
 TEST(ValidateSelfCli, BadInputExitsWithStatus2) {
   auto expect_error = [](const std::string& args, const std::string& part) {
     const CommandResult r = run_command(cdecom_bin() + " validate " + args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
   };
-  expect_error("--self-collision --arm " + kArm + " --set random:5 --methods fcl-mesh:100", "only 'exact'");
+  expect_error("--self-collision --arm " + kArm + " --set random:5 --methods bullet-gimpact:2000",
+               "'bullet-gimpact:2000' has no self-collision version");
+  expect_error("--self-collision --arm " + kArm + " --set random:5 --methods exact,exact", "given twice");
   expect_error("--self-collision --set random:5", "--arm");
   expect_error("--self-collision --arm " + kArm + " --scene sphere --set random:5", "exactly one");
   expect_error("--arm " + kArm + " --scene sphere --set random:5 --methods exact", "--arm is only");

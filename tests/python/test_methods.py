@@ -86,3 +86,16 @@ def test_method_errors(teapot_scene, configs):
         m.prepare("teapot")
     # after an error the method still answers as before
     np.testing.assert_array_equal(m.collide(configs[:3]), cdecom.make_method("fcl-mesh:2000", object=teapot_scene).collide(configs[:3]))
+
+
+def test_self_collide_in_each_methods_own_model(teapot_scene):
+    """The U-turn of test_exact: free at 2R − w1 − w3 = 9 cm, colliding when 2R < w1 + w3."""
+    arm = cdecom.Arm([0.02, 0.01, 0.01])
+    free = np.array([0.0, 0.3, 0.0, 1 / 0.06, np.pi * 0.06, 0.0, 0.0, 0.2, 0.0])
+    tight = np.array([0.0, 0.3, 0.0, 1 / 0.014, np.pi * 0.014, 0.0, 0.0, 0.2, 0.0])
+    for spec in ("exact", "fcl-capsules:16", "fcl-octree:20:16", "fcl-mesh:2000"):
+        method = cdecom.make_method(spec, "flat", teapot_scene, arm=arm)
+        assert method.self_collide(free) is False and method.self_collide(tight) is True, spec
+        np.testing.assert_array_equal(method.self_collide(np.array([free, tight, free])), [False, True, False])
+    with pytest.raises(cdecom.InputError, match="no self-collision version"):
+        cdecom.make_method("bullet-gimpact:2000", "flat", teapot_scene, arm=arm).self_collide(free)

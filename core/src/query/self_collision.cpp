@@ -19,34 +19,19 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.141592653589793238462643383279502884;
 
-struct Range {
-  double lo, hi;  // arc length from the section start
-};
+using Range = SelfCountedParts::Range;
 
-// Counted piece pairs of sections i < j (at most two), per the rule.
+// Counted piece pairs of sections i < j (at most two), per the rule (self_counted_parts).
 int counted_pieces(const PreparedArm& arm, int i, int j, Range ra[2], Range rb[2]) {
-  const auto& si = arm.sections[i];
-  const auto& sj = arm.sections[j];
-  const SubArc& ai = arm.arcs[si.first_arc];
-  const SubArc& aj = arm.arcs[sj.first_arc];
-  const double len_i = ai.len * ai.count, len_j = aj.len * aj.count;
-  if (j >= i + 2) {
-    ra[0] = {0, len_i}, rb[0] = {0, len_j};
-    return 1;
-  }
-  double near_i, near_j;  // exempt lengths next to the joint on each side
-  if (arm.caps == CapModel::round) {
-    near_i = near_j = joint_exclusion_length(si.w, sj.w);
-  } else {
-    const double ki = std::abs(ai.kappa), kj = std::abs(aj.kappa);
-    near_i = ki * len_i <= kPi ? len_i : kPi / ki;
-    near_j = kj * len_j <= kPi ? len_j : kPi / kj;
-  }
-  near_i = std::min(near_i, len_i), near_j = std::min(near_j, len_j);
-  int n = 0;
-  if (near_i < len_i) ra[n] = {0, len_i - near_i}, rb[n] = {0, len_j}, ++n;                // far part of i
-  if (near_j < len_j) ra[n] = {len_i - near_i, len_i}, rb[n] = {near_j, len_j}, ++n;      // near i, far j
-  return n;
+  const auto section = [&](int k) {
+    const SubArc& a = arm.arcs[arm.sections[k].first_arc];
+    Section s;
+    s.kappa = a.kappa, s.s = a.len * a.count, s.w = arm.sections[k].w;
+    return s;
+  };
+  const SelfCountedParts parts = self_counted_parts(section(i), section(j), j == i + 1, arm.caps);
+  for (int k = 0; k < parts.n; ++k) ra[k] = parts.a[k], rb[k] = parts.b[k];
+  return parts.n;
 }
 
 // A sub-arc of section `s` restricted to [lo, hi] (section arc length), with its chord sphere.
@@ -126,6 +111,27 @@ Found search(const PreparedArm& arm, double stop_below, double prune_above, int 
 }  // namespace
 
 double joint_exclusion_length(double w_i, double w_next) { return 2 * (w_i + w_next); }
+
+SelfCountedParts self_counted_parts(const Section& si, const Section& sj, bool adjacent, CapModel caps) {
+  SelfCountedParts p;
+  const double len_i = si.s, len_j = sj.s;
+  if (!adjacent) {
+    p.n = 1, p.a[0] = {0, len_i}, p.b[0] = {0, len_j};
+    return p;
+  }
+  double near_i, near_j;  // exempt lengths next to the joint on each side
+  if (caps == CapModel::round) {
+    near_i = near_j = joint_exclusion_length(si.w, sj.w);
+  } else {
+    const double ki = std::abs(si.kappa), kj = std::abs(sj.kappa);
+    near_i = ki * len_i <= kPi ? len_i : kPi / ki;
+    near_j = kj * len_j <= kPi ? len_j : kPi / kj;
+  }
+  near_i = std::min(near_i, len_i), near_j = std::min(near_j, len_j);
+  if (near_i < len_i) p.a[p.n] = {0, len_i - near_i}, p.b[p.n] = {0, len_j}, ++p.n;            // far part of i
+  if (near_j < len_j) p.a[p.n] = {len_i - near_i, len_i}, p.b[p.n] = {near_j, len_j}, ++p.n;  // near i, far j
+  return p;
+}
 
 double self_contact_tolerance(const PreparedArm& arm) { return 1e-12 * arm.scale; }
 

@@ -53,6 +53,16 @@ TriangleMesh tessellate_arm(const Arm& arm, const TessellationLayout& layout);
 // place, in the same order; the triangles stay valid. Same validation as tessellate_arm.
 void update_tessellation(const Arm& arm, const TessellationLayout& layout, std::vector<Vec3>& vertices);
 
+// Where each triangle of a layout's mesh lies along the arm, in tessellate_arm's triangle order:
+// its section and the span of its rings as fractions of the section's length (the same for every
+// configuration). Caps and joint annuli sit at their end: [0, 0] or [1, 1]. For self-collision,
+// whose rule names arc-length parts of each section (query/self_collision.h).
+struct TriangleSpan {
+  int section = 0;
+  double lo = 0, hi = 0;
+};
+std::vector<TriangleSpan> tessellation_spans(const TessellationLayout& layout);
+
 // tessellate_arm with the layout from this configuration's own lengths (for tests and renders).
 TriangleMesh tessellate_arm(const Arm& arm, CapModel caps, int triangles_per_section);
 

@@ -41,6 +41,12 @@ class Method {
     a.distance = distance();
     return a;
   }
+  // Self-collision of the current configuration in the method's own model of the arm, under the
+  // rule of core query/self_collision.h (self_counted_parts); nullopt where the method has no self
+  // version. exact: the exact self query; fcl-capsules and fcl-octree: the capsule chain's counted
+  // pairs; fcl-mesh: per-section FCL models of the tessellation's counted triangles.
+  virtual std::optional<bool> self_collide() { return std::nullopt; }
+  virtual std::optional<double> self_distance() { return std::nullopt; }  // 0 when colliding
   virtual std::size_t model_bytes() const = 0;   // what it stores of the arm configuration
   virtual std::size_t object_bytes() const = 0;  // what it stores of the object
 };

@@ -45,6 +45,20 @@ struct SelfDistance {
 // e = 2(w_i + w_{i+1}): the round-cap joint neighbourhood of the rule above.
 double joint_exclusion_length(double w_i, double w_next);
 
+// The rule as arc-length ranges: which parts of sections i < j count against each other. At most
+// two pairs: part a[k] of section i (arc length from its start) against part b[k] of section j.
+// Non-adjacent: the whole of both. Adjacent: the far part of i against all of j, and the near part
+// of i against the far part of j (n = 0 when both sections lie wholly in the exempt neighbourhood).
+// The core's search and the baselines' self versions apply this one function.
+struct SelfCountedParts {
+  struct Range {
+    double lo = 0, hi = 0;
+  };
+  int n = 0;
+  Range a[2], b[2];
+};
+SelfCountedParts self_counted_parts(const Section& si, const Section& sj, bool adjacent, CapModel caps);
+
 // ε = 1e-12 · arm.scale (exact-algorithm.md §4.3 with the arm alone as the scene).
 double self_contact_tolerance(const PreparedArm& arm);
 
