@@ -58,7 +58,7 @@ if [ "$mode" = match ]; then
       --out-dir "$local/validation" >/dev/null 2>&1 || exit 1
   done || fail "local validation failed"
   $py "$src/scripts/make_exactness_summary.py" "$build" --results "$local" 2>/dev/null || fail "local summary failed"
-  $py "$src/tests/slurm/compare_tables.py" "$local" "$out" || fail "Slurm tables differ from the local run"
+  $py "$src/scripts/slurm/compare_tables.py" "$local" "$out" || fail "Slurm tables differ from the local run"
   # The comparison can fail: change one verdict count in a copy.
   cp -r "$out/tables" "$tmp/damaged"; mkdir -p "$tmp/d"; mv "$tmp/damaged" "$tmp/d/tables"
   $py - "$tmp/d/tables/exactness_summary.csv" <<'PY'
@@ -68,7 +68,7 @@ k = rows[0].index("false_negative")
 rows[1][k] = str(int(rows[1][k]) + 1)
 csv.writer(open(sys.argv[1], "w", newline=""), lineterminator="\n").writerows(rows)
 PY
-  if $py "$src/tests/slurm/compare_tables.py" "$local" "$tmp/d" >/dev/null 2>&1; then fail "comparison missed a changed count"; fi
+  if $py "$src/scripts/slurm/compare_tables.py" "$local" "$tmp/d" >/dev/null 2>&1; then fail "comparison missed a changed count"; fi
   echo "slurm_smoke: match ok" >&2
   exit 0
 fi
