@@ -3,18 +3,25 @@
 // R = 0.01 (OMPL's default). Per (scene, motion set, caps, method): collisions missed and false
 // alarms against groundtruth/motion_oracle.h (its unresolved motions excluded and counted), time
 // per motion (median, quartiles; single-shot: every motion is new) and queries per motion.
-//   bench_motion --profile smoke|default|full --out FILE.json
-// Progress on stderr; the JSON is written atomically.
+//   bench_motion --profile smoke|default|full|validation [--only SCENE/CAPS] [--threads T] --out FILE.json
+// Progress on stderr; the JSON is written atomically. `validation` is the full-size check
+// of the certified test (≥ 10,000 random and ≥ 1,000 thin motions per scene, both cap models) with
+// discrete:0.01 beside it; scripts/run_motion_validation.py runs it one (scene, caps) unit per file
+// and resumes. T threads compute the ground truth (the methods are timed on one thread).
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cdecom/error.h"
+#include "cdecom/groundtruth/configuration_sets.h"
 #include "cdecom/groundtruth/motion_oracle.h"
 #include "cdecom/groundtruth/motion_sets.h"
 #include "cdecom/io/atomic_file.h"
@@ -53,7 +60,10 @@ MotionProfile motion_profile(const std::string& name) {
   if (name == "full")
     return {name, 10000, 1000, 1000, 100, {"teapot", "bunny", "plate", "wire"}, {"teapot", "bunny", "plate", "wire"},
             {CapModel::flat, CapModel::round}, full_methods};
-  throw InputError("--profile '" + name + "': unknown (smoke, default, full)");
+  if (name == "validation")
+    return {name, 10000, 1000, 1000, 100, {"teapot", "bunny", "plate", "wire"}, {"teapot", "bunny", "plate", "wire"},
+            {CapModel::flat, CapModel::round}, {"certified", "discrete:0.01"}};
+  throw InputError("--profile '" + name + "': unknown (smoke, default, full, validation)");
 }
 
 std::string num(double v) {
@@ -65,18 +75,32 @@ std::string num(double v) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  std::string profile_name = "default", out_path;
+  std::string profile_name = "default", out_path, only;
+  int threads = 1;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--profile") && i + 1 < argc) profile_name = argv[++i];
     else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
     else throw InputError(std::string("bench_motion: unknown argument '") + argv[i] +
-                          "' (--profile smoke|default|full --out FILE.json)");
+                          "' (--profile smoke|default|full|validation [--only SCENE/CAPS] [--threads T] --out FILE.json)");
   }
   if (out_path.empty()) throw InputError("bench_motion: --out FILE.json is required");
-  const MotionProfile P = motion_profile(profile_name);
+  if (threads < 1) throw InputError("bench_motion: --threads needs a number >= 1");
+  MotionProfile P = motion_profile(profile_name);
+  if (!only.empty()) {  // one (scene, caps) unit of the profile
+    const auto slash = only.find('/');
+    const std::string scene = only.substr(0, slash), caps = slash == std::string::npos ? "" : only.substr(slash + 1);
+    if (std::find(P.scenes.begin(), P.scenes.end(), scene) == P.scenes.end() ||
+        std::find(P.caps.begin(), P.caps.end(), cap_model_from_string(caps)) == P.caps.end())
+      throw InputError("bench_motion: --only '" + only + "' is not a SCENE/CAPS unit of profile " + P.name);
+    P.scenes = {scene};
+    P.caps = {cap_model_from_string(caps)};
+  }
   using Clock = std::chrono::steady_clock;
   std::ostringstream json;
-  json << "{\n  \"profile\": \"" << P.name << "\",\n  \"rows\": [";
+  json << "{\n  \"profile\": \"" << P.name << "\",\n  \"only\": \"" << only << "\",\n  \"truth_threads\": " << threads
+       << ",\n  \"rows\": [";
   bool first_row = true;
   for (const std::string& scene_name : P.scenes) {
     const Scene& scene = harness::scene(scene_name);
@@ -95,15 +119,19 @@ int main(int argc, char** argv) try {
       for (const auto& [set_name, motions] : sets) {
         std::fprintf(stderr, "bench_motion: %s/%s/%s: ground truth for %zu motions\n", scene_name.c_str(),
                      set_name.c_str(), to_string(caps), motions.size());
-        std::vector<MotionOracleResult> truth;
+        std::vector<MotionOracleResult> truth(motions.size());
+        std::atomic<std::size_t> done{0};
+        std::mutex progress;
         auto last = Clock::now();
-        for (std::size_t k = 0; k < motions.size(); ++k) {
-          truth.push_back(evaluate_motion(oracle, motions[k].first, motions[k].second, caps));
+        parallel_for(motions.size(), threads, [&](std::size_t k) {
+          truth[k] = evaluate_motion(oracle, motions[k].first, motions[k].second, caps);
+          const std::size_t n = ++done;
+          std::lock_guard<std::mutex> lock(progress);
           if (std::chrono::duration<double>(Clock::now() - last).count() > 5) {
             last = Clock::now();
-            std::fprintf(stderr, "bench_motion:   %zu/%zu\n", k + 1, motions.size());
+            std::fprintf(stderr, "bench_motion:   %zu/%zu\n", n, motions.size());
           }
-        }
+        });
         std::size_t t_collide = 0, t_free = 0, t_unres = 0;
         for (const auto& t : truth)
           (t.verdict == Verdict::collide ? t_collide : t.verdict == Verdict::free ? t_free : t_unres)++;
