@@ -114,6 +114,9 @@ int main(int argc, char** argv) try {
         sets["random-short"] = random_motions(scene.arm, P.random_short, 2026, 0.2);
         sets["random-long"] = random_motions(scene.arm, P.random_long, 2027, 1.0);
       }
+      // Thin and grazing sets are searched for (exact motion checks on candidates): minutes at full size.
+      std::fprintf(stderr, "bench_motion: %s/%s: finding %zu thin and %zu grazing motions\n", scene_name.c_str(),
+                   to_string(caps), P.thin, P.grazing);
       sets["thin"] = thin_motions(scene.arm, exact, caps, P.thin, 2028, 400 * P.thin + 400);
       sets["grazing"] = grazing_motions(scene.arm, exact, caps, P.grazing, 2029);
       for (const auto& [set_name, motions] : sets) {
