@@ -96,14 +96,13 @@ class FclMeshMethod final : public Method {
     ++self_round_;
     auto model = [&](int section, SelfCountedParts::Range r) -> FclModel<BV>* {
       const double lo = r.lo / sections_[section].s, hi = r.hi / sections_[section].s;
-      std::vector<fcl::Triangle> picked;
+      std::vector<std::array<int, 3>> subset;
       for (std::size_t t = 0; t < triangles_.size(); ++t) {
         const TriangleSpan& sp = spans_[t];
         const bool meets = sp.lo == sp.hi ? lo <= sp.lo && sp.lo <= hi : sp.lo < hi && sp.hi > lo;
-        if (sp.section == section && meets)
-          picked.emplace_back(static_cast<std::size_t>(triangles_[t][0]), static_cast<std::size_t>(triangles_[t][1]),
-                              static_cast<std::size_t>(triangles_[t][2]));
+        if (sp.section == section && meets) subset.push_back(triangles_[t]);
       }
+      const std::vector<fcl::Triangle> picked = fcl_triangles(subset);
       for (SelfPart& p : self_parts_) {
         if (p.triangles.size() != picked.size() ||
             !std::equal(picked.begin(), picked.end(), p.triangles.begin(), [](const fcl::Triangle& x, const fcl::Triangle& y) {
