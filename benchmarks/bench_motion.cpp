@@ -117,7 +117,8 @@ int main(int argc, char** argv) try {
       // Thin and grazing sets are searched for (exact motion checks on candidates): minutes at full size.
       std::fprintf(stderr, "bench_motion: %s/%s: finding %zu thin and %zu grazing motions\n", scene_name.c_str(),
                    to_string(caps), P.thin, P.grazing);
-      sets["thin"] = thin_motions(scene.arm, exact, caps, P.thin, 2028, 400 * P.thin + 400);
+      // The bunny yields about 1.5 thin motions per 1,000 candidates: the budget leaves room for it.
+      sets["thin"] = thin_motions(scene.arm, exact, caps, P.thin, 2028, 2000 * P.thin + 400);
       sets["grazing"] = grazing_motions(scene.arm, exact, caps, P.grazing, 2029);
       for (const auto& [set_name, motions] : sets) {
         std::fprintf(stderr, "bench_motion: %s/%s/%s: ground truth for %zu motions\n", scene_name.c_str(),

@@ -43,9 +43,9 @@ std::vector<Motion> thin_motions(const ArmDescription& arm, const ExactObject& o
                                  std::size_t count, std::uint64_t seed, std::size_t candidates) {
   std::vector<Motion> out;
   std::mt19937_64 rng(seed ^ 0x51ed270b27a3f3d1ULL);
-  const std::vector<Arm> starts = random_configurations(arm, candidates, seed);
-  for (const Arm& q0 : starts) {
-    if (out.size() >= count) break;
+  RandomConfigurationStream starts(arm, seed);  // drawn lazily: a large budget costs no memory
+  for (std::size_t c = 0; c < candidates && out.size() < count; ++c) {
+    const Arm q0 = starts.next();
     if (collide(q0, caps, object)) continue;
     const Arm q1 = step(arm, q0, rng, 0.2);
     if (collide(q1, caps, object)) continue;

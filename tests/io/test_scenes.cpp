@@ -44,6 +44,24 @@ TEST(RandomConfigurations, ReproducibleWithinRangesAndValid) {
                      {"sections[0]", "need length_min"});
 }
 
+// Thin-motion searches draw candidates one at a time: the stream must be the same sequence.
+TEST(RandomConfigurations, StreamIsTheSameSequence) {
+  const ArmDescription arm = load_arm_description(std::string(CDECOM_DATASETS) + "/arms/octarm.json");
+  const auto a = random_configurations(arm, 300, 7);
+  RandomConfigurationStream stream(arm, 7);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Arm b = stream.next();
+    ASSERT_EQ(b.sections.size(), a[i].sections.size());
+    for (std::size_t j = 0; j < b.sections.size(); ++j) {
+      EXPECT_EQ(b.sections[j].kappa, a[i].sections[j].kappa) << i;
+      EXPECT_EQ(b.sections[j].s, a[i].sections[j].s) << i;
+      EXPECT_EQ(b.sections[j].phi, a[i].sections[j].phi) << i;
+    }
+  }
+  expect_input_error([] { RandomConfigurationStream(parse_arm_description("{\"sections\":[{\"radius\":0.1}]}", "a"), 1); },
+                     {"sections[0]", "need length_min"});
+}
+
 TEST(Scenes, AboutHalfOfRandomConfigurationsCollide) {
   for (const std::string name : {"teapot", "bunny", "sphere", "clutter"}) {
     const Scene scene = load_scene(scene_path(name));
