@@ -76,7 +76,24 @@ TEST(ObjectBVH, StructureCoversEveryTriangleOnceWithNestedBoxes) {
     EXPECT_EQ(nodes.size(), 2 * leaves - 1);
     EXPECT_LE(bvh.depth(), static_cast<int>(std::ceil(std::log2(m.triangles.size()))) + 1);
     EXPECT_GT(bvh.bytes(), m.triangles.size() * 3 * sizeof(Vec3));
-    EXPECT_LT(bvh.bytes(), m.triangles.size() * 200);
+    // Corners (72 bytes), culling axes (96), nodes and indices: about 200 bytes per triangle.
+    EXPECT_LT(bvh.bytes(), m.triangles.size() * 300);
+    // The axes of each slot: unit normal, edge axes unit, in the plane, across their edge and
+    // pointing away from the opposite corner (so the triangle lies on their inner side).
+    for (std::size_t k = 0; k < bvh.triangle_count(); ++k) {
+      const Vec3* v = bvh.corners(k);
+      const TriangleAxes& ax = bvh.axes(k);
+      if (((v[1] - v[0]).cross(v[2] - v[0])).norm() == 0) continue;
+      EXPECT_NEAR(ax.normal.norm(), 1, 1e-15);
+      for (int e = 0; e < 3; ++e) {
+        const Vec3& mo = ax.edge_out[e];
+        const Vec3 edge = v[(e + 1) % 3] - v[e];
+        EXPECT_NEAR(mo.norm(), 1, 1e-15);
+        EXPECT_NEAR(mo.dot(ax.normal), 0, 1e-15);
+        EXPECT_NEAR(mo.dot(edge), 0, 1e-15 * edge.norm());
+        EXPECT_LT(mo.dot(v[(e + 2) % 3] - v[e]), 0);
+      }
+    }
   }
   EXPECT_TRUE(ObjectBVH(TriangleMesh{}).empty());
 }
@@ -99,6 +116,11 @@ TEST(ArmBounds, TubeBoxIsTightAndSpheresEnclosePieces) {
     const double sag = std::abs(sec.kappa) * h * h / 2 + slack;
     EXPECT_TRUE((sampled.min().array() <= box.min().array() + sag).all()) << c;
     EXPECT_TRUE((sampled.max().array() >= box.max().array() - sag).all()) << c;
+    // The sub-arcs' boxes (no trigonometry) add up to the section's, to rounding.
+    Eigen::AlignedBox3d from_arcs;
+    for (const SubArc& a : make_subarcs(arm, forward_kinematics(arm))) from_arcs.extend(subarc_backbone_box(a));
+    EXPECT_LE((from_arcs.min() - box.min()).cwiseAbs().maxCoeff(), slack) << c;
+    EXPECT_LE((from_arcs.max() - box.max()).cwiseAbs().maxCoeff(), slack) << c;
     for (const SubArc& a : make_subarcs(arm, forward_kinematics(arm))) {
       Sphere pieces[4];
       subarc_piece_spheres(a, 4, pieces);

@@ -111,4 +111,26 @@ Eigen::AlignedBox3d section_backbone_box(const Frame& F, const Section& sec) {
   return box;
 }
 
+Eigen::AlignedBox3d subarc_backbone_box(const SubArc& arc) {
+  Eigen::AlignedBox3d box;
+  box.extend(arc.B0);
+  box.extend(arc.B2);
+  if (arc.kappa == 0) return box;
+  const Vec3 x = arc.f0.linear().col(0), z = arc.f0.linear().col(2);
+  const double sgn = arc.kappa > 0 ? 1.0 : -1.0, inv = 1 / std::abs(arc.kappa);
+  for (int k = 0; k < 3; ++k) {
+    const double g0 = arc.t0[k], g1 = arc.t1[k];  // dB_k/dσ at the ends
+    if (!((g0 > 0 && g1 < 0) || (g0 < 0 && g1 > 0))) continue;
+    const double xs = sgn * x[k], R = std::hypot(x[k], z[k]);
+    if (g0 > 0) {  // rises then falls: the maximum, R − xs = z²/(R + xs) when xs > 0
+      const double up = xs > 0 ? z[k] * z[k] / (R + xs) : R - xs;
+      box.max()[k] = std::max(box.max()[k], arc.B0[k] + up * inv);
+    } else {  // falls then rises: the minimum, R + xs = z²/(R − xs) when xs < 0
+      const double down = xs < 0 ? z[k] * z[k] / (R - xs) : R + xs;
+      box.min()[k] = std::min(box.min()[k], arc.B0[k] - down * inv);
+    }
+  }
+  return box;
+}
+
 }  // namespace cdecom

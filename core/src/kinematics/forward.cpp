@@ -29,6 +29,19 @@ Frame arc_transform(double kappa, double sigma) {
   return A;
 }
 
+Frame frame_along_arc(const Frame& F, double kappa, double sigma) {
+  const double theta = kappa * sigma, c = std::cos(theta), s = std::sin(theta);
+  const Vec3 off = arc_offset(kappa, sigma);
+  const Vec3 x = F.linear().col(0), z = F.linear().col(2);
+  Frame G;
+  G.linear().col(0) = c * x + s * z;
+  G.linear().col(1) = F.linear().col(1);
+  G.linear().col(2) = c * z - s * x;
+  G.translation() = F.translation() + off.x() * x + off.z() * z;
+  G.makeAffine();
+  return G;
+}
+
 Frame section_transform(double kappa, double sigma, double phi) {
   return Frame(Eigen::AngleAxisd(phi, Vec3::UnitZ())) * arc_transform(kappa, sigma);
 }
@@ -49,7 +62,11 @@ void forward_kinematics(const Arm& arm, ArmFrames& frames) {
   for (std::size_t i = 0; i < n; ++i) {
     const Section& sec = arm.sections[i];
     // Rz(φ_i) moves neither origin nor z, so sections join tangentially (§1 "Chain").
-    Frame F = G * Frame(Eigen::AngleAxisd(sec.phi, Vec3::UnitZ()));
+    // G·Rz(φ) directly: only G's x and y columns mix.
+    Frame F = G;
+    const double cp = std::cos(sec.phi), sp = std::sin(sec.phi);
+    F.linear().col(0) = cp * G.linear().col(0) + sp * G.linear().col(1);
+    F.linear().col(1) = cp * G.linear().col(1) - sp * G.linear().col(0);
     // Re-orthonormalise so long chains do not drift (§1): the Q of F = QR with R's diagonal
     // positive, which is unique, by modified Gram–Schmidt (a Householder QR gives the same Q up to
     // rounding at a tenth of the cost; F is orthonormal to rounding, so nothing is ill-conditioned).
@@ -62,7 +79,7 @@ void forward_kinematics(const Arm& arm, ArmFrames& frames) {
     Q.col(2).normalize();
     F.linear() = Q;
     frames.start.push_back(F);
-    G = F * arc_transform(sec.kappa, sec.s);
+    G = frame_along_arc(F, sec.kappa, sec.s);
     frames.tip.push_back(G);
   }
 }

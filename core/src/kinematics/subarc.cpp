@@ -41,16 +41,16 @@ SubArc subarc_between(const Frame& f0, const Frame& f1, double kappa, double len
 }  // namespace
 
 SubArc make_subarc(const Frame& F, double kappa, double len, int j) {
-  return subarc_between(F * arc_transform(kappa, j * len), F * arc_transform(kappa, (j + 1) * len), kappa, len, j);
+  return subarc_between(frame_along_arc(F, kappa, j * len), frame_along_arc(F, kappa, (j + 1) * len), kappa, len, j);
 }
 
 void append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out) {
   const int m = subarc_count(sec.kappa, sec.s);
   const double len = sec.s / m;
   // Sub-arc j's end frame is sub-arc j+1's start frame (the same product): computed once.
-  Frame f0 = F * arc_transform(sec.kappa, 0 * len);
+  Frame f0 = F;  // A(κ, 0) is the identity
   for (int j = 0; j < m; ++j) {
-    const Frame f1 = F * arc_transform(sec.kappa, (j + 1) * len);
+    const Frame f1 = frame_along_arc(F, sec.kappa, (j + 1) * len);
     SubArc a = subarc_between(f0, f1, sec.kappa, len, j);
     f0 = f1;
     a.w = sec.w;

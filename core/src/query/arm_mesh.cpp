@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <utility>
@@ -62,7 +63,9 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
     d.arc_count = static_cast<int>(out.arcs.size()) - d.first_arc;
     shapes.push_back(piece_shape(sec.kappa, out.arcs.back().len, PreparedArm::kPiecesPerArc));
     d.w = sec.w;
-    d.backbone_box = section_backbone_box(frames.start[i], sec);
+    d.backbone_box.setEmpty();  // the union of the sub-arcs' exact boxes (no trigonometry)
+    for (std::size_t a = static_cast<std::size_t>(d.first_arc); a < out.arcs.size(); ++a)
+      d.backbone_box.extend(subarc_backbone_box(out.arcs[a]));
     d.start = start_disc(out.arcs[d.first_arc]);
     d.end = end_disc(out.arcs.back());
     out.sections.push_back(d);
@@ -107,38 +110,60 @@ constexpr int kPieces = PreparedArm::kPiecesPerArc;
 struct Tri {
   const Vec3* v;
   Vec3 lo, hi;
-  Vec3 n;     // unit normal, or 0 for a zero-area triangle (then the plane bound never prunes)
-  int index;  // in the source mesh
+  TriangleAxes ax;  // unit normal and edge axes (all 0 for a zero-area triangle: they never prune)
+  int index;        // in the source mesh
 };
 
-Tri make_tri(const Vec3* v, int index) {
-  Vec3 n = (v[1] - v[0]).cross(v[2] - v[0]);
-  const double len = n.norm();
-  n = len > 0 ? Vec3(n / len) : Vec3::Zero();
-  return {v, v[0].cwiseMin(v[1]).cwiseMin(v[2]), v[0].cwiseMax(v[1]).cwiseMax(v[2]), n, index};
+Tri make_tri(const Vec3* v, int index, const TriangleAxes& ax) {
+  return {v, v[0].cwiseMin(v[1]).cwiseMin(v[2]), v[0].cwiseMax(v[1]).cwiseMax(v[2]), ax, index};
+}
+Tri make_tri(const Vec3* v, int index) { return make_tri(v, index, triangle_axes(v[0], v[1], v[2])); }
+// A triangle of the object tree: its axes were computed with the tree.
+Tri tree_tri(const ObjectBVH& bvh, int k) {
+  const auto slot = static_cast<std::size_t>(k);
+  return make_tri(bvh.corners(slot), bvh.original_index(slot), bvh.axes(slot));
 }
 
 // Distance from the triangle's plane: a lower bound on the distance to the triangle.
-inline double plane_distance(const Tri& t, const Vec3& p) { return std::abs(t.n.dot(p - t.v[0])); }
+inline double plane_distance(const Tri& t, const Vec3& p) { return std::abs(t.ax.normal.dot(p - t.v[0])); }
+
+// Is the point at least `cut` outside one of the triangle's edge lines (in-plane separating axes)?
+inline bool beyond_an_edge(const Tri& t, const Vec3& p, double cut) {
+  for (int k = 0; k < 3; ++k)
+    if (t.ax.edge_out[k].dot(p - t.v[k]) >= cut) return true;
+  return false;
+}
+
+constexpr unsigned kAllPieces = (1u << kPieces) - 1;
 
 // Can sub-arc a come closer than `bound` to the triangle (backbone distance)? False only when
-// certain, from lower bounds in increasing cost: the sub-arc sphere against the triangle's box and
-// plane, each piece sphere against the box, the piece's chord capsule against the plane, then
-// against the triangle (off by at most the sagitta, §4.5 "split further for the bounding volumes
-// only").
-bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound) {
+// certain, from lower bounds in increasing cost: the sub-arc sphere against the triangle's box,
+// plane and edge lines, then each piece in `pieces` (bit k: piece k of the sub-arc): its sphere
+// against the box, its chord capsule against the plane and the edge lines, then against the
+// triangle (off by at most the sagitta, §4.5 "split further for the bounding volumes only").
+// Rounding in the axis tests is ~1e-16 of the coordinates, far below the radii's slack (PieceShape).
+bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound, unsigned pieces = kAllPieces) {
   const Sphere& whole = arm.arc_spheres[a];
   const double reach = bound + whole.radius;
   if (squared_distance_point_box(whole.centre, t.lo, t.hi) >= reach * reach) return false;
   if (plane_distance(t, whole.centre) >= reach) return false;
-  for (int k = a * kPieces; k < (a + 1) * kPieces; ++k) {
+  if (beyond_an_edge(t, whole.centre, reach)) return false;
+  for (; pieces; pieces &= pieces - 1) {
+    const int k = a * kPieces + __builtin_ctz(pieces);
     const Sphere& s = arm.pieces[k];
     const double cut = bound + s.radius;
     if (squared_distance_point_box(s.centre, t.lo, t.hi) >= cut * cut) continue;
     const Capsule& c = arm.capsules[k];
     // Both chord ends on one side of the plane, farther than bound + sagitta: the piece is too.
-    const double ha = t.n.dot(c.a - t.v[0]), hb = t.n.dot(c.b - t.v[0]);
+    const double ha = t.ax.normal.dot(c.a - t.v[0]), hb = t.ax.normal.dot(c.b - t.v[0]);
     if ((ha > 0) == (hb > 0) && std::min(std::abs(ha), std::abs(hb)) - c.radius >= bound) continue;
+    // Both chord ends beyond one edge line by bound + sagitta: so is the piece (half-planes are convex).
+    bool beyond = false;
+    for (int e = 0; e < 3 && !beyond; ++e) {
+      const Vec3& m = t.ax.edge_out[e];
+      beyond = std::min(m.dot(c.a - t.v[e]), m.dot(c.b - t.v[e])) - c.radius >= bound;
+    }
+    if (beyond) continue;
     if (distance_segment_triangle(c.a, c.b, t.v[0], t.v[1], t.v[2]) - c.radius < bound) return true;
   }
   return false;
@@ -175,20 +200,26 @@ double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double
   return best;
 }
 
-// Does section s meet triangle t (backbone within w + ε, §4.4)?
+// Does section s meet triangle t (backbone within w + ε, §4.4)? Sub-arcs [a0, a1) of it, and with
+// cull only the pieces in `near` (bit 8·(a − a0) + k: piece k of sub-arc a).
 bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s, const Tri& t, double eps,
-                      bool cull) {
+                      bool cull, int a0, int a1, std::uint64_t near) {
   const double reach = s.w + eps;
   const bool flat = arm.caps == CapModel::flat;
-  for (int a = s.first_arc; a < s.first_arc + s.arc_count; ++a) {
+  for (int a = a0; a < a1; ++a) {
+    const unsigned pieces = static_cast<unsigned>(near >> (kPieces * (a - a0))) & kAllPieces;
+    if (cull && !pieces) continue;
     const SubArc& arc = arm.arcs[a];
     const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
     if (side == WedgeSide::outside) continue;
-    if (cull && !arc_may_beat(arm, a, t, std::nextafter(reach, kInf))) continue;
+    if (cull && !arc_may_beat(arm, a, t, std::nextafter(reach, kInf), pieces)) continue;
     Vec3 pa, pt;
     if (clipped_distance(arc, t.v, side, eps, reach, true, pa, pt) <= reach) return true;
   }
   return false;
+}
+bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s, const Tri& t, double eps) {
+  return section_collides(arm, s, t, eps, false, s.first_arc, s.first_arc + s.arc_count, ~std::uint64_t{0});
 }
 
 using Best = detail::SurfaceBest;
@@ -291,44 +322,61 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
     for (std::size_t ti = 0; ti < m.triangles.size(); ++ti) {
       const auto& tr = m.triangles[ti];
       const Vec3 v[3] = {m.vertices[tr[0]], m.vertices[tr[1]], m.vertices[tr[2]]};
-      const Tri t = make_tri(v, static_cast<int>(ti));
+      const Tri t = make_tri(v, static_cast<int>(ti), TriangleAxes{});  // no culling: no axes needed
       for (const auto& s : arm.sections)
-        if (section_collides(arm, s, t, eps, false)) return true;
+        if (section_collides(arm, s, t, eps)) return true;
     }
     return inside_closed(arm, object, options);
   }
   const ObjectBVH& bvh = object.bvh;
   if (!bvh.empty()) {
     const auto& nodes = bvh.nodes();
-    int stack[128];
+    // A descent carries the set of its pieces still near the node (one bit each, so groups of at
+    // most 8 sub-arcs): a child tests only the pieces its parent kept (§4.5).
+    constexpr int kArcsPerGroup = 64 / kPieces;
+    struct Entry {
+      int node;
+      std::uint64_t near;
+    };
+    Entry stack[128];
     for (const auto& s : arm.sections) {
       const double reach = s.w + eps;
       const Vec3 blo = s.backbone_box.min(), bhi = s.backbone_box.max();
-      int top = 0;
-      stack[top++] = 0;
-      while (top > 0) {
-        const ObjectBVH::Node& node = nodes[stack[--top]];
-        // Prune by the section's tube AABB, then by its culling spheres (§4.5).
-        if (squared_distance_box_box(node.lo, node.hi, blo, bhi) > reach * reach) continue;
-        bool near = false;
-        for (int a = s.first_arc; a < s.first_arc + s.arc_count && !near; ++a) {
-          const double ra = arm.arc_spheres[a].radius + reach;
-          if (squared_distance_point_box(arm.arc_spheres[a].centre, node.lo, node.hi) > ra * ra) continue;
-          for (int k = a * kPieces; k < (a + 1) * kPieces && !near; ++k) {
-            const double r = arm.pieces[k].radius + reach;
-            near = squared_distance_point_box(arm.pieces[k].centre, node.lo, node.hi) <= r * r;
+      for (int a0 = s.first_arc; a0 < s.first_arc + s.arc_count; a0 += kArcsPerGroup) {
+        const int a1 = std::min(a0 + kArcsPerGroup, s.first_arc + s.arc_count);
+        const int bits = kPieces * (a1 - a0);
+        int top = 0;
+        stack[top++] = {0, bits == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1};
+        while (top > 0) {
+          const Entry e = stack[--top];
+          const ObjectBVH::Node& node = nodes[e.node];
+          // Prune by the section's tube AABB, then by its culling spheres (§4.5).
+          if (squared_distance_box_box(node.lo, node.hi, blo, bhi) > reach * reach) continue;
+          std::uint64_t near = 0;
+          for (int a = a0; a < a1; ++a) {
+            const int shift = kPieces * (a - a0);
+            unsigned pieces = static_cast<unsigned>(e.near >> shift) & kAllPieces;
+            if (!pieces) continue;
+            const double ra = arm.arc_spheres[a].radius + reach;
+            if (squared_distance_point_box(arm.arc_spheres[a].centre, node.lo, node.hi) > ra * ra) continue;
+            for (; pieces; pieces &= pieces - 1) {
+              const int b = __builtin_ctz(pieces);
+              const Sphere& sp = arm.pieces[a * kPieces + b];
+              const double r = sp.radius + reach;
+              if (squared_distance_point_box(sp.centre, node.lo, node.hi) <= r * r) near |= std::uint64_t{1} << (shift + b);
+            }
           }
-        }
-        if (!near) continue;
-        if (!node.leaf()) {
-          stack[top++] = node.first + 1;
-          stack[top++] = node.first;
-          continue;
-        }
-        for (int k = node.first; k < node.first + node.count; ++k) {
-          const Tri t = make_tri(bvh.corners(static_cast<std::size_t>(k)), bvh.original_index(static_cast<std::size_t>(k)));
-          if (squared_distance_box_box(t.lo, t.hi, blo, bhi) > reach * reach) continue;
-          if (section_collides(arm, s, t, eps, true)) return true;
+          if (!near) continue;
+          if (!node.leaf()) {
+            stack[top++] = {node.first + 1, near};
+            stack[top++] = {node.first, near};
+            continue;
+          }
+          for (int k = node.first; k < node.first + node.count; ++k) {
+            const Tri t = tree_tri(bvh, k);
+            if (squared_distance_box_box(t.lo, t.hi, blo, bhi) > reach * reach) continue;
+            if (section_collides(arm, s, t, eps, true, a0, a1, near)) return true;
+          }
         }
       }
     }
@@ -365,7 +413,7 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
     for (std::size_t ti = 0; ti < m.triangles.size() && running(); ++ti) {
       const auto& tr = m.triangles[ti];
       const Vec3 v[3] = {m.vertices[tr[0]], m.vertices[tr[1]], m.vertices[tr[2]]};
-      const Tri t = make_tri(v, static_cast<int>(ti));
+      const Tri t = make_tri(v, static_cast<int>(ti), TriangleAxes{});  // no culling: no axes needed
       for (int si = 0; si < nsec; ++si) section_clearance(arm, si, t, eps, false, best);
     }
   } else if (!object.bvh.empty()) {
@@ -393,7 +441,7 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
         continue;
       }
       for (int k = node.first; k < node.first + node.count && running(); ++k) {
-        const Tri t = make_tri(bvh.corners(static_cast<std::size_t>(k)), bvh.original_index(static_cast<std::size_t>(k)));
+        const Tri t = tree_tri(bvh, k);
         for (int si = 0; si < nsec; ++si) {
           const auto& s = arm.sections[si];
           const double lb_box =

@@ -50,4 +50,10 @@ void subarc_piece_capsules(const SubArc& arc, const PieceShape& shape, Capsule* 
 // a conservative one of the flat solid.
 Eigen::AlignedBox3d section_backbone_box(const Frame& F, const Section& sec);
 
+// The same for one sub-arc (bend ≤ π/2), without trigonometry: a tangent component changes sign at
+// most once on it, and the coordinate's extreme there is B0_k + (R − sgn κ·x_k)/|κ| (max) or
+// B0_k − (R + sgn κ·x_k)/|κ| (min), R = |(x_k, z_k)| of the start frame, written without cancellation.
+// The union over a section's sub-arcs is its section_backbone_box (to rounding).
+Eigen::AlignedBox3d subarc_backbone_box(const SubArc& arc);
+
 }  // namespace cdecom

@@ -10,6 +10,17 @@
 
 namespace cdecom {
 
+// A triangle's culling axes, computed once per object (§4.5): its unit normal and the in-plane
+// outward unit normals of its edges (edge k runs from corner k to corner k+1). The triangle lies on
+// the inner side of each edge line, so a point's signed distance along edge_out[k] from corner k,
+// or along ±normal, is a lower bound on its distance to the triangle. All zero for a zero-area
+// triangle (then nothing is pruned by them).
+struct TriangleAxes {
+  Vec3 normal = Vec3::Zero();
+  Vec3 edge_out[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+};
+TriangleAxes triangle_axes(const Vec3& a, const Vec3& b, const Vec3& c);
+
 class ObjectBVH {
  public:
   struct Node {
@@ -29,17 +40,19 @@ class ObjectBVH {
   std::size_t triangle_count() const { return original_.size(); }
   // The three corners of the triangle in tree slot k, and its index in the source mesh.
   const Vec3* corners(std::size_t k) const { return &corners_[3 * k]; }
+  const TriangleAxes& axes(std::size_t k) const { return axes_[k]; }
   int original_index(std::size_t k) const { return original_[k]; }
   int depth() const { return depth_; }
 
   std::size_t bytes() const {
     return nodes_.capacity() * sizeof(Node) + corners_.capacity() * sizeof(Vec3) +
-           original_.capacity() * sizeof(int);
+           axes_.capacity() * sizeof(TriangleAxes) + original_.capacity() * sizeof(int);
   }
 
  private:
   std::vector<Node> nodes_;
   std::vector<Vec3> corners_;
+  std::vector<TriangleAxes> axes_;  // per slot, like corners_
   std::vector<int> original_;
   int depth_ = 0;
 };

@@ -15,6 +15,10 @@ Vec3 arc_offset(double kappa, double sigma);
 // A(kappa, sigma): the frame at arc length sigma expressed in the section's start frame.
 Frame arc_transform(double kappa, double sigma);
 
+// F · A(kappa, sigma), the frame at arc length sigma of a section starting at F, without the
+// general product: A turns about y and moves in the xz-plane, so only F's x and z columns mix.
+Frame frame_along_arc(const Frame& F, double kappa, double sigma);
+
 // T(kappa, sigma, phi) = Rz(phi) A(kappa, sigma): from the previous tip frame to this tip frame.
 Frame section_transform(double kappa, double sigma, double phi);
 
