@@ -48,16 +48,18 @@ PieceShape piece_shape(double kappa, double len, int pieces) {
   p.pieces = std::clamp(pieces, 1, PieceShape::kMaxPieces);
   p.step = len / p.pieces;
   // Sagitta (1 − cos(κL/2))/|κ| = (L/2)|sin(κL/4)| sinc(κL/4): no cancellation, no 1/κ.
-  const double q = 0.25 * kappa * p.step;
-  p.sag = 0.5 * p.step * std::abs(std::sin(q)) * sinc(q);
+  const double q = 0.25 * kappa * p.step, sq = std::sin(q);  // one sine for both factors
+  p.sag = 0.5 * p.step * std::abs(sq) * sinc_from(q, sq);
   // Boundary k+1 = boundary k + the first piece's offset turned by the tangent angle kκ·step (the
   // backbone is a rotated copy of itself): one arc_offset and one sincos instead of two sines per
   // boundary. The rotation recurrence errs by O(k) ulp per step, the offsets by about 1.5·10⁻¹⁴ ℓ
   // at 64 pieces (tests/core/test_bvh); `slack` = 10⁻¹² ℓ, added to every radius built from them,
   // covers that more than sixty times over.
-  const Vec3 c = arc_offset(kappa, p.step);
+  const double theta = kappa * p.step, h = 0.5 * theta, sh = std::sin(h);
   double sd = 0, cd = 1;
-  sincos_of(kappa * p.step, sd, cd);
+  sincos_of(theta, sd, cd);
+  // arc_offset(κ, step) written out so that Z = step·sinc(θ) reuses sin θ (same formulas).
+  const Vec3 c(-p.step * sh * sinc_from(h, sh), 0.0, p.step * sinc_from(theta, sd));
   double ck = 1, sk = 0, x = 0, z = 0;
   for (int k = 0; k + 1 < p.pieces; ++k) {
     x += ck * c.x() - sk * c.z();

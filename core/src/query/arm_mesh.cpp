@@ -210,9 +210,11 @@ bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s,
     const unsigned pieces = static_cast<unsigned>(near >> (kPieces * (a - a0))) & kAllPieces;
     if (cull && !pieces) continue;
     const SubArc& arc = arm.arcs[a];
+    // The culling bounds first: against w + ε they dismiss most pairs for less than the wedge test
+    // costs (the clearance search, whose bound starts at +∞, keeps the wedge test first).
+    if (cull && !arc_may_beat(arm, a, t, std::nextafter(reach, kInf), pieces)) continue;
     const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
     if (side == WedgeSide::outside) continue;
-    if (cull && !arc_may_beat(arm, a, t, std::nextafter(reach, kInf), pieces)) continue;
     Vec3 pa, pt;
     if (clipped_distance(arc, t.v, side, eps, reach, true, pa, pt) <= reach) return true;
   }
