@@ -178,6 +178,28 @@ TEST(ArmBounds, SegmentTriangleDistanceAgainstSampling) {
   EXPECT_GT(zero, cases(10000) / 20);
 }
 
+TEST(ArmBounds, SegmentTriangleWithAxesEqualsTheGeneralRoutine) {
+  // The fast form (one side of the plane, edges skipped by their lines) against the general one,
+  // over random, sliver and short-segment cases with the segment over, beside and across the triangle.
+  std::mt19937_64 rng(45);
+  std::uniform_real_distribution<double> u(0, 1);
+  int fast = 0;
+  for (int c = 0; c < cases(100000); ++c) {
+    Vec3 v[3] = {random_unit(rng), random_unit(rng), random_unit(rng)};
+    if (c % 7 == 0) v[2] = v[0] + (0.3 + u(rng)) * (v[1] - v[0]) + 1e-9 * random_unit(rng);  // sliver
+    const TriangleAxes ax = triangle_axes(v[0], v[1], v[2]);
+    const Vec3 centre = (v[0] + v[1] + v[2]) / 3.0;
+    const double len = c % 5 == 0 ? 1e-6 * u(rng) : (0.01 + u(rng));
+    const Vec3 p0 = centre + 1.5 * u(rng) * random_unit(rng), p1 = p0 + len * random_unit(rng);
+    const double h0 = ax.normal.dot(p0 - v[0]), h1 = ax.normal.dot(p1 - v[0]);
+    const double general = distance_segment_triangle(p0, p1, v[0], v[1], v[2]);
+    const double with_axes = distance_segment_triangle(p0, p1, v, ax, h0, h1);
+    EXPECT_NEAR(with_axes, general, 1e-14) << c;
+    fast += (h0 > 0) == (h1 > 0);
+  }
+  EXPECT_GT(fast, cases(100000) / 3);  // the fast path was exercised
+}
+
 TEST(PointInMesh, RayParityAgreesWithWindingNumberAndAnalyticBox) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1, 1);

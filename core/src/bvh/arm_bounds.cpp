@@ -45,6 +45,11 @@ inline void sincos_of(double t, double& s, double& c) {
 
 PieceShape piece_shape(double kappa, double len, int pieces) {
   PieceShape p;
+  piece_shape(kappa, len, pieces, p);
+  return p;
+}
+
+void piece_shape(double kappa, double len, int pieces, PieceShape& p) {
   p.pieces = std::clamp(pieces, 1, PieceShape::kMaxPieces);
   p.step = len / p.pieces;
   // Sagitta (1 − cos(κL/2))/|κ| = (L/2)|sin(κL/4)| sinc(κL/4): no cancellation, no 1/κ.
@@ -70,7 +75,6 @@ PieceShape piece_shape(double kappa, double len, int pieces) {
     ck = cn;
   }
   p.slack = 1e-12 * len;
-  return p;
 }
 
 void subarc_piece_capsules(const SubArc& arc, const PieceShape& shape, Capsule* out) {

@@ -51,4 +51,36 @@ double distance_segment_triangle(const Vec3& p0, const Vec3& p1, const Vec3& a, 
   return std::min(d, distance_segment_segment(p0, p1, c, a));
 }
 
+namespace {
+
+double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double dd = d.squaredNorm();
+  const double t = dd > 0 ? std::clamp(d.dot(p - a) / dd, 0.0, 1.0) : 0.0;
+  return (p - a - t * d).norm();
+}
+
+}  // namespace
+
+double distance_segment_triangle(const Vec3& p0, const Vec3& p1, const Vec3* v, const TriangleAxes& axes, double h0,
+                                 double h1) {
+  if (!((h0 > 0 && h1 > 0) || (h0 < 0 && h1 < 0)) || axes.normal.isZero(0))
+    return distance_segment_triangle(p0, p1, v[0], v[1], v[2]);
+  double s0[3], s1[3];  // signed distances outside each edge line (≤ 0: inner side)
+  for (int k = 0; k < 3; ++k) {
+    s0[k] = axes.edge_out[k].dot(p0 - v[k]);
+    s1[k] = axes.edge_out[k].dot(p1 - v[k]);
+  }
+  auto end_distance = [&](const Vec3& p, const double* s, double h) {
+    double d = INFINITY;
+    for (int k = 0; k < 3; ++k)
+      if (s[k] > 0) d = std::min(d, distance_point_segment(p, v[k], v[(k + 1) % 3]));
+    return d == INFINITY ? std::abs(h) : d;
+  };
+  double d = std::min(end_distance(p0, s0, h0), end_distance(p1, s1, h1));
+  for (int k = 0; k < 3; ++k)
+    if (!(s0[k] < 0 && s1[k] < 0)) d = std::min(d, distance_segment_segment(p0, p1, v[k], v[(k + 1) % 3]));
+  return d;
+}
+
 }  // namespace cdecom

@@ -45,10 +45,7 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
   validate_arm(arm, caps);
   out.caps = caps;
   out.arcs.clear();
-  out.sections.clear();
-  out.pieces.clear();
-  out.capsules.clear();
-  out.arc_spheres.clear();
+  out.sections.clear();  // pieces, capsules and arc_spheres are resized below and fully overwritten
   thread_local std::vector<PieceShape> shapes;  // per section: its sub-arcs share κ and ℓ
   shapes.clear();
   // Frames and piece shapes live in thread-local scratch: no allocation per configuration once warm.
@@ -61,7 +58,8 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
     d.first_arc = static_cast<int>(out.arcs.size());
     append_subarcs(frames.start[i], sec, static_cast<int>(i), out.arcs);
     d.arc_count = static_cast<int>(out.arcs.size()) - d.first_arc;
-    shapes.push_back(piece_shape(sec.kappa, out.arcs.back().len, PreparedArm::kPiecesPerArc));
+    shapes.emplace_back();
+    piece_shape(sec.kappa, out.arcs.back().len, PreparedArm::kPiecesPerArc, shapes.back());
     d.w = sec.w;
     d.backbone_box.setEmpty();  // the union of the sub-arcs' exact boxes (no trigonometry)
     for (std::size_t a = static_cast<std::size_t>(d.first_arc); a < out.arcs.size(); ++a)
@@ -164,7 +162,7 @@ bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound, uns
       beyond = std::min(m.dot(c.a - t.v[e]), m.dot(c.b - t.v[e])) - c.radius >= bound;
     }
     if (beyond) continue;
-    if (distance_segment_triangle(c.a, c.b, t.v[0], t.v[1], t.v[2]) - c.radius < bound) return true;
+    if (distance_segment_triangle(c.a, c.b, t.v, t.ax, ha, hb) - c.radius < bound) return true;
   }
   return false;
 }
@@ -204,7 +202,7 @@ double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double
 // cull only the pieces in `near` (bit 8·(a − a0) + k: piece k of sub-arc a).
 bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s, const Tri& t, double eps,
                       bool cull, int a0, int a1, std::uint64_t near) {
-  const double reach = s.w + eps;
+  const double reach = s.w + eps, cut = cull ? std::nextafter(reach, kInf) : reach;
   const bool flat = arm.caps == CapModel::flat;
   for (int a = a0; a < a1; ++a) {
     const unsigned pieces = static_cast<unsigned>(near >> (kPieces * (a - a0))) & kAllPieces;
@@ -212,7 +210,7 @@ bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s,
     const SubArc& arc = arm.arcs[a];
     // The culling bounds first: against w + ε they dismiss most pairs for less than the wedge test
     // costs (the clearance search, whose bound starts at +∞, keeps the wedge test first).
-    if (cull && !arc_may_beat(arm, a, t, std::nextafter(reach, kInf), pieces)) continue;
+    if (cull && !arc_may_beat(arm, a, t, cut, pieces)) continue;
     const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
     if (side == WedgeSide::outside) continue;
     Vec3 pa, pt;

@@ -38,11 +38,15 @@ void subarc_piece_capsules(const SubArc& arc, int pieces, Capsule* out);
 // from the same boundaries.
 struct PieceShape {
   static constexpr int kMaxPieces = 64;
+  PieceShape() {}  // user-provided, so that value-initialisation does not zero x and z
   int pieces = 1;
   double step = 0, sag = 0, slack = 0;
-  double x[kMaxPieces] = {}, z[kMaxPieces] = {};  // arc_offset(κ, (k+1)·step), k < pieces − 1
+  // arc_offset(κ, (k+1)·step) for k < pieces − 1 only; the rest is left unset (not zeroed: this is
+  // built per section per configuration).
+  double x[kMaxPieces], z[kMaxPieces];
 };
 PieceShape piece_shape(double kappa, double len, int pieces);  // pieces clamped to [1, kMaxPieces]
+void piece_shape(double kappa, double len, int pieces, PieceShape& out);  // the same, in place
 void subarc_piece_capsules(const SubArc& arc, const PieceShape& shape, Capsule* out);
 
 // Exact AABB of the backbone of a section with start frame F (extremes at the ends and where a
