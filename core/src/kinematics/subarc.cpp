@@ -21,17 +21,25 @@ int subarc_count(double kappa, double s) {
 
 namespace {
 
-// Sub-arc j from its end frames f0 = F·A(κ, jℓ) and f1 = F·A(κ, (j+1)ℓ).
-SubArc subarc_between(const Frame& f0, const Frame& f1, double kappa, double len, int j) {
+// Sub-arc j from its end frames f0 = F·A(κ, jℓ) and f1 = F·A(κ, (j+1)ℓ). The sub-arcs of a section
+// share len·tanc(θℓ/2)/2 (B1's offset along t0) and ω = cos(θℓ/2): computed once per section.
+struct SubArcShape {
+  double b1 = 0, omega = 1;
+};
+SubArcShape subarc_shape(double kappa, double len) {
   const double half = 0.5 * kappa * len;  // θℓ/2, |θℓ/2| ≤ π/4
+  return {0.5 * len * tanc(half), std::cos(half)};
+}
+
+SubArc subarc_between(const Frame& f0, const Frame& f1, double kappa, double len, int j, const SubArcShape& shape) {
   SubArc a;
   a.f0 = f0;
   a.B0 = a.f0.translation();
   a.B2 = f1.translation();
   a.t0 = a.f0.linear().col(2);
   a.t1 = f1.linear().col(2);
-  a.B1 = a.B0 + (0.5 * len * tanc(half)) * a.t0;
-  a.omega = std::cos(half);
+  a.B1 = a.B0 + shape.b1 * a.t0;
+  a.omega = shape.omega;
   a.kappa = kappa;
   a.len = len;
   a.index = j;
@@ -41,17 +49,20 @@ SubArc subarc_between(const Frame& f0, const Frame& f1, double kappa, double len
 }  // namespace
 
 SubArc make_subarc(const Frame& F, double kappa, double len, int j) {
-  return subarc_between(frame_along_arc(F, kappa, j * len), frame_along_arc(F, kappa, (j + 1) * len), kappa, len, j);
+  return subarc_between(frame_along_arc(F, kappa, j * len), frame_along_arc(F, kappa, (j + 1) * len), kappa, len, j,
+                        subarc_shape(kappa, len));
 }
 
-void append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out) {
+void append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out,
+                    const Frame* tip) {
   const int m = subarc_count(sec.kappa, sec.s);
   const double len = sec.s / m;
+  const SubArcShape shape = subarc_shape(sec.kappa, len);
   // Sub-arc j's end frame is sub-arc j+1's start frame (the same product): computed once.
   Frame f0 = F;  // A(κ, 0) is the identity
   for (int j = 0; j < m; ++j) {
-    const Frame f1 = frame_along_arc(F, sec.kappa, (j + 1) * len);
-    SubArc a = subarc_between(f0, f1, sec.kappa, len, j);
+    const Frame f1 = tip && j + 1 == m ? *tip : frame_along_arc(F, sec.kappa, (j + 1) * len);
+    SubArc a = subarc_between(f0, f1, sec.kappa, len, j, shape);
     f0 = f1;
     a.w = sec.w;
     a.section = section_index;
@@ -64,7 +75,7 @@ std::vector<SubArc> make_subarcs(const Arm& arm, const ArmFrames& frames) {
   std::vector<SubArc> out;
   out.reserve(arm.sections.size() * 2);
   for (std::size_t i = 0; i < arm.sections.size(); ++i)
-    append_subarcs(frames.start[i], arm.sections[i], static_cast<int>(i), out);
+    append_subarcs(frames.start[i], arm.sections[i], static_cast<int>(i), out, &frames.tip[i]);
   return out;
 }
 

@@ -56,7 +56,7 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
     const Section& sec = arm.sections[i];
     PreparedArm::SectionData d;
     d.first_arc = static_cast<int>(out.arcs.size());
-    append_subarcs(frames.start[i], sec, static_cast<int>(i), out.arcs);
+    append_subarcs(frames.start[i], sec, static_cast<int>(i), out.arcs, &frames.tip[i]);
     d.arc_count = static_cast<int>(out.arcs.size()) - d.first_arc;
     shapes.emplace_back();
     piece_shape(sec.kappa, out.arcs.back().len, PreparedArm::kPiecesPerArc, shapes.back());
@@ -199,10 +199,11 @@ double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double
 }
 
 // Does section s meet triangle t (backbone within w + ε, §4.4)? Sub-arcs [a0, a1) of it, and with
-// cull only the pieces in `near` (bit 8·(a − a0) + k: piece k of sub-arc a).
+// cull only the pieces in `near` (bit 8·(a − a0) + k: piece k of sub-arc a), culled against
+// cut = nextafter(w + ε, +∞) (computed once per section by the caller).
 bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s, const Tri& t, double eps,
-                      bool cull, int a0, int a1, std::uint64_t near) {
-  const double reach = s.w + eps, cut = cull ? std::nextafter(reach, kInf) : reach;
+                      bool cull, int a0, int a1, std::uint64_t near, double cut) {
+  const double reach = s.w + eps;
   const bool flat = arm.caps == CapModel::flat;
   for (int a = a0; a < a1; ++a) {
     const unsigned pieces = static_cast<unsigned>(near >> (kPieces * (a - a0))) & kAllPieces;
@@ -219,7 +220,7 @@ bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s,
   return false;
 }
 bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s, const Tri& t, double eps) {
-  return section_collides(arm, s, t, eps, false, s.first_arc, s.first_arc + s.arc_count, ~std::uint64_t{0});
+  return section_collides(arm, s, t, eps, false, s.first_arc, s.first_arc + s.arc_count, ~std::uint64_t{0}, 0.0);
 }
 
 using Best = detail::SurfaceBest;
@@ -340,7 +341,7 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
     };
     Entry stack[128];
     for (const auto& s : arm.sections) {
-      const double reach = s.w + eps;
+      const double reach = s.w + eps, cut = std::nextafter(reach, kInf);
       const Vec3 blo = s.backbone_box.min(), bhi = s.backbone_box.max();
       for (int a0 = s.first_arc; a0 < s.first_arc + s.arc_count; a0 += kArcsPerGroup) {
         const int a1 = std::min(a0 + kArcsPerGroup, s.first_arc + s.arc_count);
@@ -375,7 +376,7 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
           for (int k = node.first; k < node.first + node.count; ++k) {
             const Tri t = tree_tri(bvh, k);
             if (squared_distance_box_box(t.lo, t.hi, blo, bhi) > reach * reach) continue;
-            if (section_collides(arm, s, t, eps, true, a0, a1, near)) return true;
+            if (section_collides(arm, s, t, eps, true, a0, a1, near, cut)) return true;
           }
         }
       }
