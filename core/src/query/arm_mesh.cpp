@@ -108,19 +108,20 @@ constexpr int kPieces = PreparedArm::kPiecesPerArc;
 struct Tri {
   const Vec3* v;
   Vec3 lo, hi;
-  TriangleAxes ax;  // unit normal and edge axes (all 0 for a zero-area triangle: they never prune)
-  int index;        // in the source mesh
+  const TriangleAxes& ax;  // unit normal and edge axes (all 0 for a zero-area triangle: they never prune)
+  int index;               // in the source mesh
 };
 
+// Referenced, not copied: on a large object the copies cost more in cache misses than they save.
 Tri make_tri(const Vec3* v, int index, const TriangleAxes& ax) {
   return {v, v[0].cwiseMin(v[1]).cwiseMin(v[2]), v[0].cwiseMax(v[1]).cwiseMax(v[2]), ax, index};
 }
-Tri make_tri(const Vec3* v, int index) { return make_tri(v, index, triangle_axes(v[0], v[1], v[2])); }
 // A triangle of the object tree: its axes were computed with the tree.
 Tri tree_tri(const ObjectBVH& bvh, int k) {
   const auto slot = static_cast<std::size_t>(k);
   return make_tri(bvh.corners(slot), bvh.original_index(slot), bvh.axes(slot));
 }
+const TriangleAxes kNoAxes{};  // for the unculled brute-force reference, which never reads them
 
 // Distance from the triangle's plane: a lower bound on the distance to the triangle.
 inline double plane_distance(const Tri& t, const Vec3& p) { return std::abs(t.ax.normal.dot(p - t.v[0])); }
@@ -323,7 +324,7 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
     for (std::size_t ti = 0; ti < m.triangles.size(); ++ti) {
       const auto& tr = m.triangles[ti];
       const Vec3 v[3] = {m.vertices[tr[0]], m.vertices[tr[1]], m.vertices[tr[2]]};
-      const Tri t = make_tri(v, static_cast<int>(ti), TriangleAxes{});  // no culling: no axes needed
+      const Tri t = make_tri(v, static_cast<int>(ti), kNoAxes);
       for (const auto& s : arm.sections)
         if (section_collides(arm, s, t, eps)) return true;
     }
@@ -406,7 +407,8 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
   if (seed_triangle >= 0 && static_cast<std::size_t>(seed_triangle) < object.mesh.triangles.size()) {
     const auto& tr = object.mesh.triangles[static_cast<std::size_t>(seed_triangle)];
     const Vec3 v[3] = {object.mesh.vertices[tr[0]], object.mesh.vertices[tr[1]], object.mesh.vertices[tr[2]]};
-    const Tri t = make_tri(v, seed_triangle);
+    const TriangleAxes axes = triangle_axes(v[0], v[1], v[2]);
+    const Tri t = make_tri(v, seed_triangle, axes);
     for (int si = 0; si < nsec && running(); ++si) section_clearance(arm, si, t, eps, true, best);
   }
   if (options.traversal == Traversal::brute_force) {
@@ -414,7 +416,7 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
     for (std::size_t ti = 0; ti < m.triangles.size() && running(); ++ti) {
       const auto& tr = m.triangles[ti];
       const Vec3 v[3] = {m.vertices[tr[0]], m.vertices[tr[1]], m.vertices[tr[2]]};
-      const Tri t = make_tri(v, static_cast<int>(ti), TriangleAxes{});  // no culling: no axes needed
+      const Tri t = make_tri(v, static_cast<int>(ti), kNoAxes);
       for (int si = 0; si < nsec; ++si) section_clearance(arm, si, t, eps, false, best);
     }
   } else if (!object.bvh.empty()) {
