@@ -232,3 +232,38 @@ TEST(Bernstein, HigherDegreesKnownRoots) {
       EXPECT_NEAR(bernstein_eval(c.data(), degree, 0.37), prod, 1e-13) << degree;
     }
 }
+
+TEST(Bernstein, PruneDropsOnlyTheSkippedIntervals) {
+  // Skipping everything that does not reach past 0.5 keeps the roots above it, at full precision,
+  // and is asked about intervals in left-to-right order (the arc–arc kernel evaluates roots as it goes).
+  const std::vector<double> c = from_roots({0.1, 0.2, 0.35, 0.6, 0.8, 0.9, 0.95, 0.15, 0.55, 0.7, 0.3, 0.05});
+  struct Log {
+    double last_a = -1;
+    bool ordered = true;
+    int calls = 0;
+  } log;
+  BernsteinPrune prune;
+  prune.ctx = &log;
+  prune.skip = [](void* p, double a, double b) {
+    Log& l = *static_cast<Log*>(p);
+    l.ordered &= a >= l.last_a;
+    l.last_a = a, ++l.calls;
+    return b <= 0.5;
+  };
+  BernsteinRoots out;
+  bernstein_roots(c.data(), nullptr, 12, out, &prune);
+  const std::vector<double> all = roots_of(c), kept(out.root, out.root + out.count);
+  EXPECT_EQ(all.size(), 12u);
+  std::vector<double> above;
+  for (double r : all)
+    if (r > 0.5) above.push_back(r);
+  ASSERT_EQ(kept.size(), above.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) EXPECT_EQ(kept[k], above[k]);
+  EXPECT_TRUE(log.ordered);
+  EXPECT_GT(log.calls, 1);
+  // A prune that never skips changes nothing.
+  prune.skip = [](void*, double, double) { return false; };
+  bernstein_roots(c.data(), nullptr, 12, out, &prune);
+  ASSERT_EQ(static_cast<std::size_t>(out.count), all.size());
+  for (int k = 0; k < out.count; ++k) EXPECT_EQ(out.root[k], all[static_cast<std::size_t>(k)]);
+}

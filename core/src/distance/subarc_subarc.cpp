@@ -91,6 +91,8 @@ inline double abs_dot(const Vec3& a, const Vec3& b) {
   return std::abs(a.x() * b.x()) + std::abs(a.y() * b.y()) + std::abs(a.z() * b.z());
 }
 
+inline double norm1(const Vec3& a) { return std::abs(a.x()) + std::abs(a.y()) + std::abs(a.z()); }
+
 inline Vec3 bezier_point(const SubArc& arc, double t) {
   const double s = 1 - t;
   const double b0 = s * s, b1 = 2 * arc.omega * t * s, b2 = t * t;
@@ -156,22 +158,76 @@ SubArcSubArcResult distance_subarc_subarc(const SubArc& A, const SubArc& B) {
   const double ra = 0.5 * (A.B2 - A.B0).norm(), rb = 0.5 * (B.B2 - B.B0).norm();
   const double dm = (0.5 * (A.B0 + A.B2) - 0.5 * (B.B0 + B.B2)).norm();
   if (dm - ra - rb >= best.r.distance) return best.r;
+  // The same with the chord spheres of both quarters (16 pairs), before the degree-12 polynomial.
+  Vec3 ma[4], mb[4];
+  double qa[4], qb[4];
+  const auto quarters = [](const SubArc& arc, Vec3* mid, double* rad) {
+    Vec3 prev = arc.B0;
+    for (int q = 0; q < 4; ++q) {
+      const Vec3 next = q == 3 ? arc.B2 : bezier_point(arc, 0.25 * (q + 1));
+      mid[q] = 0.5 * (prev + next);
+      // Slack for the rounding of the points and the norms, far below any distance that matters.
+      rad[q] = 0.5 * (next - prev).norm() * (1 + 1e-12) + 1e-15 * (norm1(prev) + norm1(next));
+      prev = next;
+    }
+  };
+  quarters(A, ma, qa);
+  quarters(B, mb, qb);
+  bool may_win = false;
+  for (int i = 0; i < 4 && !may_win; ++i)
+    for (int j = 0; j < 4 && !may_win; ++j) may_win = (ma[i] - mb[j]).norm() - qa[i] - qb[j] < best.r.distance;
+  if (!may_win) return best.r;
 
   double c[13], m[13];
   subarc_circle_critical_poly(A, B, c, m);
+  // Branch and bound in the subdivision: the piece A([λa, λb]) lies in its chord sphere (bends ≤ π)
+  // and B in the chord spheres of its four quarters, so where every such pair is farther apart than
+  // the best pair so far no critical point there can win, and the interval is dropped. The
+  // subdivision runs left to right; the roots it has emitted are evaluated at each step, so the best
+  // tightens as it goes. (Intervals are in the current restriction [lo, 1].)
+  struct Search {
+    const SubArc* A;
+    const SubArc* B;
+    Best* best;
+    const BernsteinRoots* roots;
+    int evaluated;
+    double lo;
+    Vec3 mb[4];
+    double rb[4];
+    void evaluate_new() {
+      for (; evaluated < roots->count; ++evaluated) {
+        const double lam = lo + (1 - lo) * roots->root[evaluated];
+        const Vec3 x = bezier_point(*A, lam);
+        const PointSubArcResult p = distance_point_subarc(x, *B);
+        if (p.distance < best->r.distance) best->offer(p.distance, subarc_sigma_of_lambda(*A, lam), p.sigma, x, p.on_arc);
+      }
+    }
+  };
+  Search ctx;
+  ctx.A = &A, ctx.B = &B, ctx.best = &best, ctx.lo = 0;
+  for (int q = 0; q < 4; ++q) ctx.mb[q] = mb[q], ctx.rb[q] = qb[q];
+  BernsteinPrune prune;
+  prune.ctx = &ctx;
+  prune.skip = [](void* p, double a, double b) {
+    Search& k = *static_cast<Search*>(p);
+    k.evaluate_new();
+    const Vec3 xa = bezier_point(*k.A, k.lo + (1 - k.lo) * a), xb = bezier_point(*k.A, k.lo + (1 - k.lo) * b);
+    // Slack for the rounding of the points and the norms, far below any distance that matters.
+    const Vec3 m = 0.5 * (xa + xb);
+    const double r = 0.5 * (xb - xa).norm() * (1 + 1e-12) + 1e-15 * (norm1(xa) + norm1(xb));
+    for (int q = 0; q < 4; ++q)
+      if ((m - k.mb[q]).norm() - r - k.rb[q] <= k.best->r.distance) return false;
+    return true;
+  };
   // A noise zone of a near-double root (near-coincident arcs) can emit more than
   // kBernsteinMaxRoots candidates; then the rest of [0, 1] beyond the last one is isolated again,
   // restricted by de Casteljau (error bounds carried the same way, plus the split's rounding).
   double lo = 0;
   for (int round = 0; round < 64; ++round) {
     BernsteinRoots roots;
-    bernstein_roots(c, m, 12, roots);
-    for (int i = 0; i < roots.count; ++i) {
-      const double lam = lo + (1 - lo) * roots.root[i];
-      const Vec3 x = bezier_point(A, lam);
-      const PointSubArcResult p = distance_point_subarc(x, B);
-      if (p.distance < best.r.distance) best.offer(p.distance, subarc_sigma_of_lambda(A, lam), p.sigma, x, p.on_arc);
-    }
+    ctx.roots = &roots, ctx.evaluated = 0, ctx.lo = lo;
+    bernstein_roots(c, m, 12, roots, &prune);
+    ctx.evaluate_new();
     if (!roots.truncated) return best.r;
     const double t = roots.root[roots.count - 1];
     if (!(t < 1)) return best.r;

@@ -97,7 +97,8 @@ double refine(const Poly<D>& p, double a, double b) {
 }
 
 template <int D>
-void isolate(const Poly<D>& p, double a, double b, int depth, BernsteinRoots& out) {
+void isolate(const Poly<D>& p, double a, double b, int depth, BernsteinRoots& out, const BernsteinPrune* prune) {
+  if (prune && prune->skip(prune->ctx, a, b)) return;
   bool amb[D + 1];
   int n_amb = 0;
   for (int k = 0; k <= D; ++k) {
@@ -141,20 +142,20 @@ void isolate(const Poly<D>& p, double a, double b, int depth, BernsteinRoots& ou
   } else {
     Poly<D> left, right;
     split<D>(p, left, right);
-    isolate<D>(left, a, mid, depth + 1, out);
-    isolate<D>(right, mid, b, depth + 1, out);
+    isolate<D>(left, a, mid, depth + 1, out, prune);
+    isolate<D>(right, mid, b, depth + 1, out, prune);
   }
   if (amb[D] || stop_ambiguous) emit(out, b);
 }
 
 template <int D>
-void roots_of_degree(const double* coeff, const double* magnitude, BernsteinRoots& out) {
+void roots_of_degree(const double* coeff, const double* magnitude, BernsteinRoots& out, const BernsteinPrune* prune) {
   Poly<D> p;
   for (int k = 0; k <= D; ++k) {
     p.c[k] = coeff[k];
     p.m[k] = magnitude ? magnitude[k] : std::abs(coeff[k]);
   }
-  isolate<D>(p, 0.0, 1.0, 0, out);
+  isolate<D>(p, 0.0, 1.0, 0, out, prune && prune->skip ? prune : nullptr);
 }
 
 }  // namespace
@@ -177,15 +178,16 @@ double bernstein_eval(const double* coeff, int degree, double t) {
   }
 }
 
-void bernstein_roots(const double* coeff, const double* magnitude, int degree, BernsteinRoots& out) {
+void bernstein_roots(const double* coeff, const double* magnitude, int degree, BernsteinRoots& out,
+                     const BernsteinPrune* prune) {
   out.count = 0;
   out.truncated = false;
   switch (degree) {
-    case 1: roots_of_degree<1>(coeff, magnitude, out); break;
-    case 2: roots_of_degree<2>(coeff, magnitude, out); break;
-    case 3: roots_of_degree<3>(coeff, magnitude, out); break;
-    case 4: roots_of_degree<4>(coeff, magnitude, out); break;
-    case 12: roots_of_degree<12>(coeff, magnitude, out); break;
+    case 1: roots_of_degree<1>(coeff, magnitude, out, prune); break;
+    case 2: roots_of_degree<2>(coeff, magnitude, out, prune); break;
+    case 3: roots_of_degree<3>(coeff, magnitude, out, prune); break;
+    case 4: roots_of_degree<4>(coeff, magnitude, out, prune); break;
+    case 12: roots_of_degree<12>(coeff, magnitude, out, prune); break;
     default: {  // 5..11: elevated to 12 (same polynomial; magnitudes elevated alike)
       double c[kBernsteinMaxDegree + 1], m[kBernsteinMaxDegree + 1];
       for (int k = 0; k <= degree; ++k) c[k] = coeff[k], m[k] = magnitude ? magnitude[k] : std::abs(coeff[k]);
@@ -197,7 +199,7 @@ void bernstein_roots(const double* coeff, const double* magnitude, int degree, B
           m[k] = a * m[k - 1] + (1 - a) * m[k];
         }
       }
-      roots_of_degree<12>(c, m, out);
+      roots_of_degree<12>(c, m, out, prune);
       break;
     }
   }

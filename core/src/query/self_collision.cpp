@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "cdecom/bvh/arm_bounds.h"
 #include "cdecom/distance/subarc_subarc.h"
@@ -67,11 +68,21 @@ struct Found {
   Vec3 ta = Vec3::Zero(), tb = Vec3::Zero();  // backbone tangents there (flat-cap exactness)
 };
 
-// Searches every counted sub-arc pair. stop_below: return as soon as a tube distance ≤ it is
-// found; prune_above: skip pairs whose lower bound exceeds it (or the best so far).
+// Searches every counted sub-arc pair, best-first: all pairs that survive the chord-sphere bounds
+// are collected with their lower bounds, then the kernel runs in increasing bound order until the
+// bound exceeds the best found, so most pairs never reach it. stop_below: return as soon as a tube
+// distance ≤ it is found; prune_above: skip pairs whose lower bound exceeds it (or the best so far).
 // only_a ≥ 0: only the pair (only_a, only_b).
 Found search(const PreparedArm& arm, double stop_below, double prune_above, int only_a = -1, int only_b = -1) {
-  Found best;
+  struct Candidate {
+    double lb;
+    int a, b;  // into pieces
+    int i, j;  // sections
+  };
+  thread_local std::vector<Piece> pieces;
+  thread_local std::vector<Candidate> candidates;
+  pieces.clear();
+  candidates.clear();
   const int ns = static_cast<int>(arm.sections.size());
   for (int i = 0; i < ns; ++i)
     for (int j = i + 1; j < ns; ++j) {
@@ -82,29 +93,42 @@ Found search(const PreparedArm& arm, double stop_below, double prune_above, int 
       const auto& sj = arm.sections[j];
       const double W = si.w + sj.w;
       // Section-level cull: the exact backbone boxes inflated by the radii (§4.5).
-      if (si.backbone_box.exteriorDistance(sj.backbone_box) - W > std::min(best.d, prune_above)) continue;
+      if (si.backbone_box.exteriorDistance(sj.backbone_box) - W > prune_above) continue;
       for (int p = 0; p < np; ++p)
         for (int a = si.first_arc; a < si.first_arc + si.arc_count; ++a) {
-          const Piece A = restrict_arc(arm, a, ra[p]);
+          Piece A = restrict_arc(arm, a, ra[p]);
           if (!A.valid) continue;
+          const int ia = static_cast<int>(pieces.size());
+          bool kept = false;
           for (int b = sj.first_arc; b < sj.first_arc + sj.arc_count; ++b) {
-            const double bound = std::min(best.d, prune_above);
             const Sphere& sb0 = arm.arc_spheres[b];
-            if ((A.sphere.centre - sb0.centre).norm() - A.sphere.radius - sb0.radius - W > bound) continue;
-            const Piece B = restrict_arc(arm, b, rb[p]);
+            if ((A.sphere.centre - sb0.centre).norm() - A.sphere.radius - sb0.radius - W > prune_above) continue;
+            Piece B = restrict_arc(arm, b, rb[p]);
             if (!B.valid) continue;
-            if ((A.sphere.centre - B.sphere.centre).norm() - A.sphere.radius - B.sphere.radius - W > bound) continue;
-            const SubArcSubArcResult r = distance_subarc_subarc(A.arc, B.arc);
-            const double d = r.distance - W;
-            if (d < best.d) {
-              best.d = d, best.sa = i, best.sb = j, best.pa = r.on_a, best.pb = r.on_b;
-              best.ta = backbone_tangent(A.arc.f0, A.arc.kappa, r.sigma_a);
-              best.tb = backbone_tangent(B.arc.f0, B.arc.kappa, r.sigma_b);
-              if (d <= stop_below) return best;
-            }
+            const double lb = (A.sphere.centre - B.sphere.centre).norm() - A.sphere.radius - B.sphere.radius - W;
+            if (lb > prune_above) continue;
+            if (!kept) pieces.push_back(A), kept = true;
+            candidates.push_back({lb, ia, static_cast<int>(pieces.size()), i, j});
+            pieces.push_back(B);
           }
         }
     }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& x, const Candidate& y) { return x.lb < y.lb; });
+  Found best;
+  for (const Candidate& c : candidates) {
+    if (c.lb > std::min(best.d, prune_above)) break;
+    const Piece& A = pieces[static_cast<std::size_t>(c.a)];
+    const Piece& B = pieces[static_cast<std::size_t>(c.b)];
+    const SubArcSubArcResult r = distance_subarc_subarc(A.arc, B.arc);
+    const double d = r.distance - (arm.sections[c.i].w + arm.sections[c.j].w);
+    if (d < best.d) {
+      best.d = d, best.sa = c.i, best.sb = c.j, best.pa = r.on_a, best.pb = r.on_b;
+      best.ta = backbone_tangent(A.arc.f0, A.arc.kappa, r.sigma_a);
+      best.tb = backbone_tangent(B.arc.f0, B.arc.kappa, r.sigma_b);
+      if (d <= stop_below) return best;
+    }
+  }
   return best;
 }
 

@@ -19,10 +19,19 @@ struct BernsteinRoots {
   double root[kBernsteinMaxRoots];  // increasing, in [0, 1]
 };
 
+// Optional pruning: skip(ctx, a, b) true means no root in [a, b] matters to the caller (a
+// branch-and-bound lower bound there already exceeds its best), so the subdivision drops it.
+struct BernsteinPrune {
+  bool (*skip)(void* ctx, double a, double b) = nullptr;  // may update the caller's state
+  void* ctx = nullptr;
+};
+
 // coeff[0..degree]: Bernstein coefficients on [0, 1]. magnitude[0..degree] (≥ 0): the sum of the
 // absolute values of the terms each coefficient was computed from (its rounding-error scale);
-// pass nullptr to use |coeff| itself. Precondition: 1 ≤ degree ≤ kBernsteinMaxDegree.
-void bernstein_roots(const double* coeff, const double* magnitude, int degree, BernsteinRoots& out);
+// pass nullptr to use |coeff| itself. Precondition: 1 ≤ degree ≤ kBernsteinMaxDegree. With prune,
+// the output is the same superset restricted to the intervals not skipped.
+void bernstein_roots(const double* coeff, const double* magnitude, int degree, BernsteinRoots& out,
+                     const BernsteinPrune* prune = nullptr);
 
 // Value at t of the Bernstein polynomial coeff[0..degree] (de Casteljau).
 double bernstein_eval(const double* coeff, int degree, double t);
