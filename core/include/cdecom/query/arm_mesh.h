@@ -32,7 +32,9 @@ ExactObject prepare_object(TriangleMesh mesh);
 
 // What the exact method keeps of one arm configuration: sub-arcs and their bounds.
 struct PreparedArm {
-  static constexpr int kPiecesPerArc = 8;  // finer bounds for culling only (§4.5)
+  // Finer bounds for culling only (§4.5). 12 measured best of 4 to 24 (callgrind, bench_exact: fewer
+  // kernel and capsule tests against more spheres to build).
+  static constexpr int kPiecesPerArc = 12;
   struct SectionData {
     int first_arc = 0, arc_count = 0;  // into arcs
     double w = 0;
