@@ -334,7 +334,7 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
   if (!bvh.empty()) {
     const auto& nodes = bvh.nodes();
     // A descent carries the set of its pieces still near the node (one bit each, so groups of at
-    // most 8 sub-arcs): a child tests only the pieces its parent kept (§4.5).
+    // most 64 / kPieces sub-arcs): a child tests only the pieces its parent kept (§4.5).
     constexpr int kArcsPerGroup = 64 / kPieces;
     struct Entry {
       int node;
@@ -347,17 +347,18 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
       for (int a0 = s.first_arc; a0 < s.first_arc + s.arc_count; a0 += kArcsPerGroup) {
         const int a1 = std::min(a0 + kArcsPerGroup, s.first_arc + s.arc_count);
         const int bits = kPieces * (a1 - a0);
-        int top = 0;
-        stack[top++] = {0, bits == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1};
-        while (top > 0) {
-          const Entry e = stack[--top];
-          const ObjectBVH::Node& node = nodes[e.node];
+        // The tests of a node against the pieces its parent kept: the pieces still near it, and
+        // how deep the nearest one reaches into it (d² − r², smaller first: a contact, when there
+        // is one, is found sooner; a free configuration visits the same nodes either way).
+        const auto test = [&](int ni, std::uint64_t parent, double& score) {
+          const ObjectBVH::Node& node = nodes[ni];
+          score = kInf;
           // Prune by the section's tube AABB, then by its culling spheres (§4.5).
-          if (squared_distance_box_box(node.lo, node.hi, blo, bhi) > reach * reach) continue;
+          if (squared_distance_box_box(node.lo, node.hi, blo, bhi) > reach * reach) return std::uint64_t{0};
           std::uint64_t near = 0;
           for (int a = a0; a < a1; ++a) {
             const int shift = kPieces * (a - a0);
-            unsigned pieces = static_cast<unsigned>(e.near >> shift) & kAllPieces;
+            unsigned pieces = static_cast<unsigned>(parent >> shift) & kAllPieces;
             if (!pieces) continue;
             const double ra = arm.arc_spheres[a].radius + reach;
             if (squared_distance_point_box(arm.arc_spheres[a].centre, node.lo, node.hi) > ra * ra) continue;
@@ -365,19 +366,33 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
               const int b = __builtin_ctz(pieces);
               const Sphere& sp = arm.pieces[a * kPieces + b];
               const double r = sp.radius + reach;
-              if (squared_distance_point_box(sp.centre, node.lo, node.hi) <= r * r) near |= std::uint64_t{1} << (shift + b);
+              const double depth = squared_distance_point_box(sp.centre, node.lo, node.hi) - r * r;
+              if (depth <= 0) near |= std::uint64_t{1} << (shift + b), score = std::min(score, depth);
             }
           }
-          if (!near) continue;
+          return near;
+        };
+        double score;
+        const std::uint64_t root = test(0, bits == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1, score);
+        if (!root) continue;
+        int top = 0;
+        stack[top++] = {0, root};
+        while (top > 0) {
+          const Entry e = stack[--top];
+          const ObjectBVH::Node& node = nodes[e.node];
           if (!node.leaf()) {
-            stack[top++] = {node.first + 1, near};
-            stack[top++] = {node.first, near};
+            double sl, sr;
+            const std::uint64_t nl = test(node.first, e.near, sl), nr = test(node.first + 1, e.near, sr);
+            const bool left_first = sl <= sr;  // pushed last, popped first
+            if (nl && !left_first) stack[top++] = {node.first, nl};
+            if (nr) stack[top++] = {node.first + 1, nr};
+            if (nl && left_first) stack[top++] = {node.first, nl};
             continue;
           }
           for (int k = node.first; k < node.first + node.count; ++k) {
             const Tri t = tree_tri(bvh, k);
             if (squared_distance_box_box(t.lo, t.hi, blo, bhi) > reach * reach) continue;
-            if (section_collides(arm, s, t, eps, true, a0, a1, near, cut)) return true;
+            if (section_collides(arm, s, t, eps, true, a0, a1, e.near, cut)) return true;
           }
         }
       }
