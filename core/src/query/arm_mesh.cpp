@@ -200,7 +200,7 @@ double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double
 }
 
 // Does section s meet triangle t (backbone within w + ε, §4.4)? Sub-arcs [a0, a1) of it, and with
-// cull only the pieces in `near` (bit 8·(a − a0) + k: piece k of sub-arc a), culled against
+// cull only the pieces in `near` (bit kPieces·(a − a0) + k: piece k of sub-arc a), culled against
 // cut = nextafter(w + ε, +∞) (computed once per section by the caller).
 bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s, const Tri& t, double eps,
                       bool cull, int a0, int a1, std::uint64_t near, double cut) {
