@@ -51,16 +51,12 @@ double distance_segment_triangle(const Vec3& p0, const Vec3& p1, const Vec3& a, 
   return std::min(d, distance_segment_segment(p0, p1, c, a));
 }
 
-namespace {
-
 double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 d = b - a;
   const double dd = d.squaredNorm();
   const double t = dd > 0 ? std::clamp(d.dot(p - a) / dd, 0.0, 1.0) : 0.0;
   return (p - a - t * d).norm();
 }
-
-}  // namespace
 
 double distance_segment_triangle(const Vec3& p0, const Vec3& p1, const Vec3* v, const TriangleAxes& axes, double h0,
                                  double h1) {

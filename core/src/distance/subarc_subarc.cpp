@@ -21,9 +21,13 @@
 #include "cdecom/distance/point_subarc.h"
 #include "cdecom/kinematics/stable_functions.h"
 #include "cdecom/math/bernstein_roots.h"
+#include "subarc_point.h"
 
 namespace cdecom {
 namespace {
+
+using detail::bezier_point;
+using detail::norm1;
 
 constexpr double kU = 0x1p-53;
 
@@ -91,12 +95,14 @@ inline double abs_dot(const Vec3& a, const Vec3& b) {
   return std::abs(a.x() * b.x()) + std::abs(a.y() * b.y()) + std::abs(a.z() * b.z());
 }
 
-inline double norm1(const Vec3& a) { return std::abs(a.x()) + std::abs(a.y()) + std::abs(a.z()); }
-
-inline Vec3 bezier_point(const SubArc& arc, double t) {
-  const double s = 1 - t;
-  const double b0 = s * s, b1 = 2 * arc.omega * t * s, b2 = t * t;
-  return (b0 * arc.B0 + b1 * arc.B1 + b2 * arc.B2) / (b0 + b1 + b2);
+// The ball on the chord [p, q] of an arc piece (it holds the piece for bends ≤ π), with slack for
+// the rounding of the points and the norms, far below any distance that matters.
+struct ChordBall {
+  Vec3 centre;
+  double radius;
+};
+inline ChordBall chord_ball(const Vec3& p, const Vec3& q) {
+  return {0.5 * (p + q), 0.5 * (q - p).norm() * (1 + 1e-12) + 1e-15 * (norm1(p) + norm1(q))};
 }
 
 struct Best {
@@ -159,23 +165,21 @@ SubArcSubArcResult distance_subarc_subarc(const SubArc& A, const SubArc& B) {
   const double dm = (0.5 * (A.B0 + A.B2) - 0.5 * (B.B0 + B.B2)).norm();
   if (dm - ra - rb >= best.r.distance) return best.r;
   // The same with the chord spheres of both quarters (16 pairs), before the degree-12 polynomial.
-  Vec3 ma[4], mb[4];
-  double qa[4], qb[4];
-  const auto quarters = [](const SubArc& arc, Vec3* mid, double* rad) {
+  ChordBall qa[4], qb[4];
+  const auto quarters = [](const SubArc& arc, ChordBall* out) {
     Vec3 prev = arc.B0;
     for (int q = 0; q < 4; ++q) {
       const Vec3 next = q == 3 ? arc.B2 : bezier_point(arc, 0.25 * (q + 1));
-      mid[q] = 0.5 * (prev + next);
-      // Slack for the rounding of the points and the norms, far below any distance that matters.
-      rad[q] = 0.5 * (next - prev).norm() * (1 + 1e-12) + 1e-15 * (norm1(prev) + norm1(next));
+      out[q] = chord_ball(prev, next);
       prev = next;
     }
   };
-  quarters(A, ma, qa);
-  quarters(B, mb, qb);
+  quarters(A, qa);
+  quarters(B, qb);
   bool may_win = false;
   for (int i = 0; i < 4 && !may_win; ++i)
-    for (int j = 0; j < 4 && !may_win; ++j) may_win = (ma[i] - mb[j]).norm() - qa[i] - qb[j] < best.r.distance;
+    for (int j = 0; j < 4 && !may_win; ++j)
+      may_win = (qa[i].centre - qb[j].centre).norm() - qa[i].radius - qb[j].radius < best.r.distance;
   if (!may_win) return best.r;
 
   double c[13], m[13];
@@ -192,8 +196,7 @@ SubArcSubArcResult distance_subarc_subarc(const SubArc& A, const SubArc& B) {
     const BernsteinRoots* roots;
     int evaluated;
     double lo;
-    Vec3 mb[4];
-    double rb[4];
+    const ChordBall* quarters_b;
     void evaluate_new() {
       for (; evaluated < roots->count; ++evaluated) {
         const double lam = lo + (1 - lo) * roots->root[evaluated];
@@ -205,27 +208,26 @@ SubArcSubArcResult distance_subarc_subarc(const SubArc& A, const SubArc& B) {
   };
   Search ctx;
   ctx.A = &A, ctx.B = &B, ctx.best = &best, ctx.lo = 0;
-  for (int q = 0; q < 4; ++q) ctx.mb[q] = mb[q], ctx.rb[q] = qb[q];
+  ctx.quarters_b = qb;
   BernsteinPrune prune;
   prune.ctx = &ctx;
   prune.skip = [](void* p, double a, double b) {
     Search& k = *static_cast<Search*>(p);
     k.evaluate_new();
-    const Vec3 xa = bezier_point(*k.A, k.lo + (1 - k.lo) * a), xb = bezier_point(*k.A, k.lo + (1 - k.lo) * b);
-    // Slack for the rounding of the points and the norms, far below any distance that matters.
-    const Vec3 m = 0.5 * (xa + xb);
-    const double r = 0.5 * (xb - xa).norm() * (1 + 1e-12) + 1e-15 * (norm1(xa) + norm1(xb));
-    for (int q = 0; q < 4; ++q)
-      if ((m - k.mb[q]).norm() - r - k.rb[q] <= k.best->r.distance) return false;
+    const ChordBall piece =
+        chord_ball(bezier_point(*k.A, k.lo + (1 - k.lo) * a), bezier_point(*k.A, k.lo + (1 - k.lo) * b));
+    for (int q = 0; q < 4; ++q) {
+      const ChordBall& qb = k.quarters_b[q];
+      if ((piece.centre - qb.centre).norm() - piece.radius - qb.radius <= k.best->r.distance) return false;
+    }
     return true;
   };
   // A noise zone of a near-double root (near-coincident arcs) can emit more than
   // kBernsteinMaxRoots candidates; then the rest of [0, 1] beyond the last one is isolated again,
   // restricted by de Casteljau (error bounds carried the same way, plus the split's rounding).
-  double lo = 0;
-  for (int round = 0; round < 64; ++round) {
+  for (int round = 0; round < 64; ++round) {  // ctx.lo: the start of the current restriction
     BernsteinRoots roots;
-    ctx.roots = &roots, ctx.evaluated = 0, ctx.lo = lo;
+    ctx.roots = &roots, ctx.evaluated = 0;
     bernstein_roots(c, m, 12, roots, &prune);
     ctx.evaluate_new();
     if (!roots.truncated) return best.r;
@@ -240,7 +242,7 @@ SubArcSubArcResult distance_subarc_subarc(const SubArc& A, const SubArc& B) {
         m[k] = (1 - t) * m[k] + t * m[k + 1];
       }
     for (int k = 0; k <= 12; ++k) m[k] += 24 * kU * cmax / (32 * kU);
-    lo = lo + (1 - lo) * t;
+    ctx.lo = ctx.lo + (1 - ctx.lo) * t;
   }
   best.r.truncated = true;
   return best.r;

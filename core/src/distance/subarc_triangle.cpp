@@ -10,21 +10,19 @@
 
 #include "cdecom/distance/point_subarc.h"
 #include "cdecom/distance/point_triangle.h"
+#include "cdecom/distance/segment_triangle.h"
 #include "cdecom/kinematics/stable_functions.h"
 #include "cdecom/math/bernstein_roots.h"
+#include "subarc_point.h"
 #include "triangle_normal.h"
 
 namespace cdecom {
 namespace {
 
-constexpr double kUnitRoundoff = 0x1p-53;
+using detail::bezier_point;
+using detail::norm1;
 
-// B(λ) = N(λ)/D(λ) (§1 "Sub-arcs"), inlined here because the kernel evaluates it per root.
-inline Vec3 bezier_point(const SubArc& arc, double t) {
-  const double s = 1 - t;
-  const double b0 = s * s, b1 = 2 * arc.omega * t * s, b2 = t * t;
-  return (b0 * arc.B0 + b1 * arc.B1 + b2 * arc.B2) / (b0 + b1 + b2);
-}
+constexpr double kUnitRoundoff = 0x1p-53;
 
 // Bézier parameter of the point at arc length σ. The rational parametrisation is stereographic,
 // tan((φ−α)/2) = (2λ−1)·tan(α/2) with α = θℓ/2; written with tanc so κ = 0 gives λ = σ/ℓ.
@@ -37,8 +35,6 @@ inline double lambda_of_sigma(const SubArc& arc, double sigma) {
 inline double abs_dot(const Vec3& a, const Vec3& b) {
   return std::abs(a.x() * b.x()) + std::abs(a.y() * b.y()) + std::abs(a.z() * b.z());
 }
-
-inline double norm1(const Vec3& a) { return std::abs(a.x()) + std::abs(a.y()) + std::abs(a.z()); }
 
 struct Best {
   double d = std::numeric_limits<double>::infinity();
@@ -54,12 +50,6 @@ struct Best {
 // midpoint M: the arc lies in the ball (M, ρ) for bends ≤ π (§4.5 "Sub-arc sphere").
 inline bool cannot_improve(double dist_m, double rho, double best) { return dist_m - rho > best; }
 
-double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - a - t * ab).norm();
-}
 
 }  // namespace
 

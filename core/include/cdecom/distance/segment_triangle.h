@@ -8,6 +8,9 @@
 
 namespace cdecom {
 
+// Distance from p to the segment [a, b] (degenerate-safe).
+double distance_point_segment(const Vec3& p, const Vec3& a, const Vec3& b);
+
 // Distance between segments [p0, p1] and [q0, q1] (Ericson RTCD §5.1.9, degenerate-safe).
 double distance_segment_segment(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1);
 
