@@ -106,4 +106,24 @@ state=$(wait_job "$(job merge)")
 [ "$state" = COMPLETED ] || fail "merge after requeuing complete tasks ended $state"
 [ "$(stat -c %y "$out/raw/smoke/shard-0-of-2.json")" = "$before" ] || fail "requeued complete shard 0 was rerun"
 [ "$(stat -c %y "$vmeta")" = "$vbefore" ] || fail "requeued complete validation run was rerun"
+
+# Task 0's files with fewer methods (as --profile exactness writes them) do not complete it: rerun.
+read -r vscene vset vcaps vmethods < <("$src/scripts/run-validation" --profile smoke --list | head -n 1)
+vmeta0="$out/validation/validation-$vscene-${vset/:/}-$vcaps-summary.meta.json"
+[ -f "$vmeta0" ] || fail "no sidecar $vmeta0 for validation task 0"
+$py - "$vmeta0" <<'PY'
+import json, sys
+meta = json.load(open(sys.argv[1]))
+meta["methods"] = meta["methods"][:2]
+json.dump(meta, open(sys.argv[1], "w"))
+PY
+"$src/scripts/slurm/submit" --profile smoke --build "$build" --results "$out" --no-report \
+  --bench-tasks none --validation-tasks 0 >/dev/null
+state=$(wait_job "$(job merge)")
+[ "$state" = COMPLETED ] || fail "merge after rerunning a validation with missing methods ended $state"
+$py - "$vmeta0" "$vmethods" <<'PY' || fail "validation task 0 with missing methods was skipped, not rerun"
+import json, sys
+names = [m["name"] for m in json.load(open(sys.argv[1]))["methods"]]
+sys.exit(0 if names == sys.argv[2].split(",") else 1)
+PY
 echo "slurm_smoke: rerun ok" >&2
