@@ -136,6 +136,35 @@ TEST(ArmBounds, TubeBoxIsTightAndSpheresEnclosePieces) {
   }
 }
 
+TEST(ArmBounds, SubArcCapsuleHoldsTheArcWithTheTrigonometricSagitta) {
+  // subarc_capsule's radius (from the control points, no trigonometry) holds every sampled point of
+  // the sub-arc and equals the sagitta (1 − cos(θℓ/2))/|κ| of the one-piece capsule up to the slacks,
+  // for straight, tiny, moderate and quarter-turn bends (a far-off arm: the slack is absolute).
+  std::mt19937_64 rng(47);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double half_pi = 2 * std::atan(1.0);
+  for (int c = 0; c < cases(3000); ++c) {
+    Arm arm;
+    arm.base.translation() = (c % 7 == 0 ? 50.0 : 1.0) * random_unit(rng);
+    const double len = 0.01 + 0.6 * u(rng), pick = u(rng);
+    const double kappa = pick < 0.1 ? 0.0 : pick < 0.2 ? (u(rng) - 0.5) * 1e-9
+                                      : pick < 0.3 ? half_pi / len : (2 * u(rng) - 1) * half_pi / len;
+    arm.sections = {{kappa, len, 2 * half_pi * (2 * u(rng) - 1), 0.03}};
+    for (const SubArc& a : make_subarcs(arm, forward_kinematics(arm))) {
+      const Capsule cap = subarc_capsule(a);
+      Capsule one;
+      subarc_piece_capsules(a, 1, &one);
+      const double scale = a.B0.cwiseAbs().maxCoeff() + a.len;
+      EXPECT_LE((cap.a - a.B0).norm() + (cap.b - a.B2).norm(), 0) << c;
+      EXPECT_NEAR(cap.radius, one.radius, 2e-12 * scale) << "case " << c << " kappa " << a.kappa;  // both slacks
+      for (int k = 0; k <= 200; ++k) {
+        const Vec3 p = backbone_point(a.f0, a.kappa, k * a.len / 200);
+        EXPECT_LE(distance_point_segment(p, cap.a, cap.b), cap.radius) << "case " << c << " k " << k;
+      }
+    }
+  }
+}
+
 TEST(ArmBounds, PieceShapeRecurrenceStaysFarWithinItsSlack) {
   // piece_shape's boundaries come from a rotation recurrence: against the direct arc_offset they
   // must err by far less than the slack added to every radius built from them (a twentieth here),

@@ -17,6 +17,15 @@ Sphere subarc_sphere(const SubArc& arc) {
   return s;
 }
 
+Capsule subarc_capsule(const SubArc& arc) {
+  Capsule c;
+  c.a = arc.B0, c.b = arc.B2;
+  const Vec3 m = 0.5 * (arc.B0 + arc.B2);
+  const double scale = arc.B0.cwiseAbs().maxCoeff() + arc.B2.cwiseAbs().maxCoeff() + arc.len;
+  c.radius = arc.omega * (arc.B1 - m).norm() / (1 + arc.omega) * (1 + 1e-12) + 1e-14 * scale;
+  return c;
+}
+
 void subarc_piece_spheres(const SubArc& arc, int pieces, Sphere* out) {
   if (pieces <= 1) {
     out[0] = subarc_sphere(arc);

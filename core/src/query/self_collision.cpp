@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cdecom/bvh/arm_bounds.h"
+#include "cdecom/distance/segment_triangle.h"
 #include "cdecom/distance/subarc_subarc.h"
 #include "cdecom/error.h"
 #include "cdecom/kinematics/forward.h"
@@ -35,10 +36,12 @@ int counted_pieces(const PreparedArm& arm, int i, int j, Range ra[2], Range rb[2
   return parts.n;
 }
 
-// A sub-arc of section `s` restricted to [lo, hi] (section arc length), with its chord sphere.
+// A sub-arc of section `s` restricted to [lo, hi] (section arc length), with its chord sphere and
+// chord capsule.
 struct Piece {
   SubArc arc;
   Sphere sphere;
+  Capsule capsule;
   double sigma0 = 0;  // section arc length of the piece start
   bool valid = false;
 };
@@ -52,12 +55,13 @@ Piece restrict_arc(const PreparedArm& arm, int a, const Range& r) {
   p.valid = true;
   if (lo == s0 && hi == s1) {
     p.arc = arc, p.sphere = arm.arc_spheres[a], p.sigma0 = s0;
-    return p;
+  } else {
+    p.arc = make_subarc(arc.f0 * arc_transform(arc.kappa, lo - s0), arc.kappa, hi - lo, 0);
+    p.arc.w = arc.w, p.arc.section = arc.section, p.arc.index = arc.index, p.arc.count = arc.count;
+    p.sphere = subarc_sphere(p.arc);
+    p.sigma0 = lo;
   }
-  p.arc = make_subarc(arc.f0 * arc_transform(arc.kappa, lo - s0), arc.kappa, hi - lo, 0);
-  p.arc.w = arc.w, p.arc.section = arc.section, p.arc.index = arc.index, p.arc.count = arc.count;
-  p.sphere = subarc_sphere(p.arc);
-  p.sigma0 = lo;
+  p.capsule = subarc_capsule(p.arc);
   return p;
 }
 
@@ -105,7 +109,12 @@ Found search(const PreparedArm& arm, double stop_below, double prune_above, int 
             if ((A.sphere.centre - sb0.centre).norm() - A.sphere.radius - sb0.radius - W > prune_above) continue;
             Piece B = restrict_arc(arm, b, rb[p]);
             if (!B.valid) continue;
-            const double lb = (A.sphere.centre - B.sphere.centre).norm() - A.sphere.radius - B.sphere.radius - W;
+            double lb = (A.sphere.centre - B.sphere.centre).norm() - A.sphere.radius - B.sphere.radius - W;
+            if (lb > prune_above) continue;
+            // The chord capsules: tighter than the spheres by about tan(α/2), so fewer pairs
+            // reach the kernel before the best found passes their bound.
+            lb = std::max(lb, distance_segment_segment(A.capsule.a, A.capsule.b, B.capsule.a, B.capsule.b) -
+                                  A.capsule.radius - B.capsule.radius - W);
             if (lb > prune_above) continue;
             if (!kept) pieces.push_back(A), kept = true;
             candidates.push_back({lb, ia, static_cast<int>(pieces.size()), i, j});

@@ -27,6 +27,11 @@ struct Capsule {
   double radius = 0;
 };
 
+// The chord capsule of the whole sub-arc (bend ≤ π/2), without trigonometry: the sagitta is
+// |P(½) − (B0+B2)/2| = ω·|B1 − (B0+B2)/2|/(1 + ω), the rational Bézier's midpoint; the slack
+// (10⁻¹⁴ of the coordinates and ℓ) covers the rounding of the control points.
+Capsule subarc_capsule(const SubArc& arc);
+
 // Chord capsules of `pieces` (1 to PieceShape::kMaxPieces; more throws std::invalid_argument) equal
 // arc-length pieces of the sub-arc (same pieces as the spheres).
 void subarc_piece_capsules(const SubArc& arc, int pieces, Capsule* out);
