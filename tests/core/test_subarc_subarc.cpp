@@ -177,4 +177,39 @@ TEST(SubArcSubArc, PropertyAgainstDenseSampling) {
   EXPECT_EQ(n_pairs, n);
 }
 
+// Adjacent sections at their joint J: A ends at J, B lies on the next section's circle, which
+// passes through J, from arc length d past it. A's end on B's circle makes the critical-point
+// polynomial of A against B vanish to high order at λ = 1 (the kernel then takes the other
+// orientation); both argument orders must agree with dense sampling and with each other.
+TEST(SubArcSubArc, PropertyAtAJointAgainstDenseSampling) {
+  std::mt19937_64 rng(20261216);
+  std::uniform_real_distribution<double> u(0, 1);
+  int structural = 0;
+  const int n = 3000;
+  for (int it = 0; it < n; ++it) {
+    const SubArc a = random_subarc(rng);
+    Frame joint = a.f0 * arc_transform(a.kappa, a.len);
+    joint.linear() = joint.linear() * Eigen::AngleAxisd(kPi * (2 * u(rng) - 1), Vec3::UnitZ()).toRotationMatrix();
+    const double k = random_kappa(rng), len = std::min(0.2 + 1.3 * u(rng), 0.99 * kPi / 2 / std::max(std::abs(k), 1e-300));
+    const double d = (0.001 + 0.5 * u(rng)) * len;
+    const SubArc b = make_subarc(joint * arc_transform(k, d), k, len - d, 0);
+    double c[13], m[13];
+    subarc_circle_critical_poly(a, b, c, m);
+    structural += std::abs(c[11]) <= 32 * 0x1p-53 * m[11] && std::abs(c[12]) <= 32 * 0x1p-53 * m[12];
+    const auto r = distance_subarc_subarc(a, b), q = distance_subarc_subarc(b, a);
+    EXPECT_FALSE(r.truncated || q.truncated) << "pair " << it;
+    const auto f = [&](double s) { return distance_point_subarc(arc_point(a, s), b).distance; };
+    const OracleResult o = sample_and_refine(f, a.len, 2000);
+    const double tol = 1e-12;
+    ASSERT_LE(r.distance, o.refined + tol) << "pair " << it;
+    ASSERT_GE(r.distance, o.d_h - 0.5 * o.h - tol) << "pair " << it;
+    EXPECT_NEAR(r.distance, o.refined, 1e-12) << "pair " << it;
+    EXPECT_NEAR(q.distance, r.distance, 1e-13) << "pair " << it;
+    expect_pair_valid(a, b, r);
+    expect_pair_valid(b, a, q);
+  }
+  // The data reach the case this test is for: a (near-)double root at A's end in most pairs.
+  EXPECT_GT(structural, n / 2);
+}
+
 }  // namespace

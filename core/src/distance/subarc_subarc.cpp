@@ -113,6 +113,87 @@ struct Best {
   }
 };
 
+// Interior pairs: the roots of the critical-point polynomial (c, m) of A against B's circle, each
+// evaluated against B. Branch and bound in the subdivision: the piece A([λa, λb]) lies in its chord
+// sphere (bends ≤ π) and B in the chord spheres qb of its four quarters, so where every such pair is
+// farther apart than the best pair so far no critical point there can win, and the interval is
+// dropped. The subdivision runs left to right; the roots it has emitted are evaluated at each step,
+// so the best tightens as it goes. (Intervals are in the current restriction [lo, 1].) swapped: A
+// and B are the caller's B and A, so the pairs are offered the other way round.
+void interior_search(const SubArc& A, const SubArc& B, const ChordBall* qb, double* c, double* m, bool swapped,
+                     Best& best) {
+  struct Search {
+    const SubArc* A;
+    const SubArc* B;
+    Best* best;
+    const BernsteinRoots* roots;
+    int evaluated;
+    double lo;
+    const ChordBall* quarters_b;
+    bool swapped;
+    void evaluate_new() {
+      for (; evaluated < roots->count; ++evaluated) {
+        const double lam = lo + (1 - lo) * roots->root[evaluated];
+        const Vec3 x = bezier_point(*A, lam);
+        const PointSubArcResult p = distance_point_subarc(x, *B);
+        if (!(p.distance < best->r.distance)) continue;
+        const double sigma = subarc_sigma_of_lambda(*A, lam);
+        if (swapped)
+          best->offer(p.distance, p.sigma, sigma, p.on_arc, x);
+        else
+          best->offer(p.distance, sigma, p.sigma, x, p.on_arc);
+      }
+    }
+  };
+  Search ctx;
+  ctx.A = &A, ctx.B = &B, ctx.best = &best, ctx.lo = 0;
+  ctx.quarters_b = qb, ctx.swapped = swapped;
+  BernsteinPrune prune;
+  prune.ctx = &ctx;
+  prune.skip = [](void* p, double a, double b) {
+    Search& k = *static_cast<Search*>(p);
+    k.evaluate_new();
+    const ChordBall piece =
+        chord_ball(bezier_point(*k.A, k.lo + (1 - k.lo) * a), bezier_point(*k.A, k.lo + (1 - k.lo) * b));
+    for (int q = 0; q < 4; ++q) {
+      const ChordBall& qb = k.quarters_b[q];
+      if ((piece.centre - qb.centre).norm() - piece.radius - qb.radius <= k.best->r.distance) return false;
+    }
+    return true;
+  };
+  // A noise zone of a near-double root (near-coincident arcs) can emit more than
+  // kBernsteinMaxRoots candidates; then the rest of [0, 1] beyond the last one is isolated again,
+  // restricted by de Casteljau (error bounds carried the same way, plus the split's rounding).
+  for (int round = 0; round < 64; ++round) {  // ctx.lo: the start of the current restriction
+    BernsteinRoots roots;
+    ctx.roots = &roots, ctx.evaluated = 0;
+    bernstein_roots(c, m, 12, roots, &prune);
+    ctx.evaluate_new();
+    if (!roots.truncated) return;
+    const double t = roots.root[roots.count - 1];
+    if (!(t < 1)) return;
+    // In-place de Casteljau at t leaves the right part's coefficients in c (c[j] = b^{12−j}_j).
+    double cmax = 0;
+    for (int k = 0; k <= 12; ++k) cmax = std::max(cmax, std::abs(c[k]));
+    for (int r = 1; r <= 12; ++r)
+      for (int k = 0; k <= 12 - r; ++k) {
+        c[k] = (1 - t) * c[k] + t * c[k + 1];
+        m[k] = (1 - t) * m[k] + t * m[k + 1];
+      }
+    for (int k = 0; k <= 12; ++k) m[k] += 24 * kU * cmax / (32 * kU);
+    ctx.lo = ctx.lo + (1 - ctx.lo) * t;
+  }
+  best.r.truncated = true;
+}
+
+// Sign-ambiguous coefficients among the two at each end (bernstein_roots' test: |c| ≤ 32u·m). More
+// than the end one itself means a multiple root at that end of [0, 1].
+int end_ambiguity(const double* c, const double* m) {
+  int n = 0;
+  for (int k : {0, 1, 11, 12}) n += std::abs(c[k]) <= 32 * kU * m[k];
+  return n;
+}
+
 }  // namespace
 
 double subarc_sigma_of_lambda(const SubArc& arc, double lambda) {
@@ -184,67 +265,19 @@ SubArcSubArcResult distance_subarc_subarc(const SubArc& A, const SubArc& B) {
 
   double c[13], m[13];
   subarc_circle_critical_poly(A, B, c, m);
-  // Branch and bound in the subdivision: the piece A([λa, λb]) lies in its chord sphere (bends ≤ π)
-  // and B in the chord spheres of its four quarters, so where every such pair is farther apart than
-  // the best pair so far no critical point there can win, and the interval is dropped. The
-  // subdivision runs left to right; the roots it has emitted are evaluated at each step, so the best
-  // tightens as it goes. (Intervals are in the current restriction [lo, 1].)
-  struct Search {
-    const SubArc* A;
-    const SubArc* B;
-    Best* best;
-    const BernsteinRoots* roots;
-    int evaluated;
-    double lo;
-    const ChordBall* quarters_b;
-    void evaluate_new() {
-      for (; evaluated < roots->count; ++evaluated) {
-        const double lam = lo + (1 - lo) * roots->root[evaluated];
-        const Vec3 x = bezier_point(*A, lam);
-        const PointSubArcResult p = distance_point_subarc(x, *B);
-        if (p.distance < best->r.distance) best->offer(p.distance, subarc_sigma_of_lambda(*A, lam), p.sigma, x, p.on_arc);
-      }
+  // When an end of A lies on B's circle (adjacent sections at their joint: the joint is on both
+  // circles) the polynomial has a multiple root there, which the isolation follows to its depth
+  // limit; the critical points of B against A's circle are as complete a set (the argument above
+  // with the roles exchanged), so that orientation is taken when its ends are cleaner.
+  if (end_ambiguity(c, m) > 0) {
+    double c2[13], m2[13];
+    subarc_circle_critical_poly(B, A, c2, m2);
+    if (end_ambiguity(c2, m2) < end_ambiguity(c, m)) {
+      interior_search(B, A, qa, c2, m2, true, best);
+      return best.r;
     }
-  };
-  Search ctx;
-  ctx.A = &A, ctx.B = &B, ctx.best = &best, ctx.lo = 0;
-  ctx.quarters_b = qb;
-  BernsteinPrune prune;
-  prune.ctx = &ctx;
-  prune.skip = [](void* p, double a, double b) {
-    Search& k = *static_cast<Search*>(p);
-    k.evaluate_new();
-    const ChordBall piece =
-        chord_ball(bezier_point(*k.A, k.lo + (1 - k.lo) * a), bezier_point(*k.A, k.lo + (1 - k.lo) * b));
-    for (int q = 0; q < 4; ++q) {
-      const ChordBall& qb = k.quarters_b[q];
-      if ((piece.centre - qb.centre).norm() - piece.radius - qb.radius <= k.best->r.distance) return false;
-    }
-    return true;
-  };
-  // A noise zone of a near-double root (near-coincident arcs) can emit more than
-  // kBernsteinMaxRoots candidates; then the rest of [0, 1] beyond the last one is isolated again,
-  // restricted by de Casteljau (error bounds carried the same way, plus the split's rounding).
-  for (int round = 0; round < 64; ++round) {  // ctx.lo: the start of the current restriction
-    BernsteinRoots roots;
-    ctx.roots = &roots, ctx.evaluated = 0;
-    bernstein_roots(c, m, 12, roots, &prune);
-    ctx.evaluate_new();
-    if (!roots.truncated) return best.r;
-    const double t = roots.root[roots.count - 1];
-    if (!(t < 1)) return best.r;
-    // In-place de Casteljau at t leaves the right part's coefficients in c (c[j] = b^{12−j}_j).
-    double cmax = 0;
-    for (int k = 0; k <= 12; ++k) cmax = std::max(cmax, std::abs(c[k]));
-    for (int r = 1; r <= 12; ++r)
-      for (int k = 0; k <= 12 - r; ++k) {
-        c[k] = (1 - t) * c[k] + t * c[k + 1];
-        m[k] = (1 - t) * m[k] + t * m[k + 1];
-      }
-    for (int k = 0; k <= 12; ++k) m[k] += 24 * kU * cmax / (32 * kU);
-    ctx.lo = ctx.lo + (1 - ctx.lo) * t;
   }
-  best.r.truncated = true;
+  interior_search(A, B, qb, c, m, false, best);
   return best.r;
 }
 
