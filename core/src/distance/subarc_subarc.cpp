@@ -186,12 +186,14 @@ void interior_search(const SubArc& A, const SubArc& B, const ChordBall* qb, doub
   best.r.truncated = true;
 }
 
-// Sign-ambiguous coefficients among the two at each end (bernstein_roots' test: |c| ≤ 32u·m). More
-// than the end one itself means a multiple root at that end of [0, 1].
-int end_ambiguity(const double* c, const double* m) {
-  int n = 0;
-  for (int k : {0, 1, 11, 12}) n += std::abs(c[k]) <= 32 * kU * m[k];
-  return n;
+// Distance from p to the full circle of `arc` (its line when κ = 0), by the centre-free formula of
+// the header comment: in the start frame, b² + ρ² with ρ = E/(1 + D).
+double distance_to_circle(const Vec3& p, const SubArc& arc) {
+  const Vec3 d = p - arc.f0.translation();
+  const double a = arc.f0.linear().col(0).dot(d), b = arc.f0.linear().col(1).dot(d), c = arc.f0.linear().col(2).dot(d);
+  const double E = 2 * a + arc.kappa * (a * a + c * c);
+  const double rho = E / (1 + std::sqrt(std::max(0.0, 1 + arc.kappa * E)));
+  return std::sqrt(b * b + rho * rho);
 }
 
 }  // namespace
@@ -263,21 +265,17 @@ SubArcSubArcResult distance_subarc_subarc(const SubArc& A, const SubArc& B) {
       may_win = (qa[i].centre - qb[j].centre).norm() - qa[i].radius - qb[j].radius < best.r.distance;
   if (!may_win) return best.r;
 
-  double c[13], m[13];
-  subarc_circle_critical_poly(A, B, c, m);
   // When an end of A lies on B's circle (adjacent sections at their joint: the joint is on both
   // circles) the polynomial has a multiple root there, which the isolation follows to its depth
-  // limit; the critical points of B against A's circle are as complete a set (the argument above
-  // with the roles exchanged), so that orientation is taken when its ends are cleaner.
-  if (end_ambiguity(c, m) > 0) {
-    double c2[13], m2[13];
-    subarc_circle_critical_poly(B, A, c2, m2);
-    if (end_ambiguity(c2, m2) < end_ambiguity(c, m)) {
-      interior_search(B, A, qa, c2, m2, true, best);
-      return best.r;
-    }
-  }
-  interior_search(A, B, qb, c, m, false, best);
+  // limit. The critical points of B against A's circle are as complete a set (the argument above
+  // with the roles exchanged), so the arc whose ends are farther from the other's circle is taken
+  // as A; either choice is exact, this one only avoids the ill-conditioned end.
+  const double ends_a = std::min(distance_to_circle(A.B0, B), distance_to_circle(A.B2, B));
+  const double ends_b = std::min(distance_to_circle(B.B0, A), distance_to_circle(B.B2, A));
+  const bool swapped = ends_b > ends_a;
+  double c[13], m[13];
+  subarc_circle_critical_poly(swapped ? B : A, swapped ? A : B, c, m);
+  interior_search(swapped ? B : A, swapped ? A : B, swapped ? qa : qb, c, m, swapped, best);
   return best.r;
 }
 
