@@ -43,38 +43,50 @@ struct Binomials {
 };
 constexpr Binomials kBinom;
 
-// A Bernstein polynomial of degree ≤ 12 with a running bound on the absolute rounding error of
+// A Bernstein polynomial of degree N ≤ 12 with a running bound on the absolute rounding error of
 // each coefficient (first-order forward analysis). Products of |terms| would overstate the error
 // by many orders when the factors are themselves results of cancellation (near-coincident arcs:
-// E, S ~ 1e-9 from O(1) terms), and hide the roots in the ambiguity band.
+// E, S ~ 1e-9 from O(1) terms), and hide the roots in the ambiguity band. The degrees are template
+// arguments so that the products unroll with their binomial factors as constants (the hot loop).
+template <int N>
 struct Poly {
-  int n = 0;
-  double c[13] = {};
-  double e[13] = {};
+  double c[N + 1] = {};
+  double e[N + 1] = {};
 };
 
-Poly mul(const Poly& p, const Poly& q) {
-  Poly r;
-  r.n = p.n + q.n;
-  double sum_abs[13] = {};
-  for (int i = 0; i <= p.n; ++i)
-    for (int j = 0; j <= q.n; ++j) {
-      const double f = kBinom.c[p.n][i] * kBinom.c[q.n][j] / kBinom.c[r.n][i + j];
+// C(N, i)·C(M, j)/C(N+M, i+j), evaluated at compile time exactly as the run-time expression was.
+template <int N, int M>
+struct ProductFactors {
+  double f[N + 1][M + 1] = {};
+  constexpr ProductFactors() {
+    for (int i = 0; i <= N; ++i)
+      for (int j = 0; j <= M; ++j) f[i][j] = kBinom.c[N][i] * kBinom.c[M][j] / kBinom.c[N + M][i + j];
+  }
+};
+
+template <int N, int M>
+Poly<N + M> mul(const Poly<N>& p, const Poly<M>& q) {
+  static constexpr ProductFactors<N, M> kF;
+  Poly<N + M> r;
+  double sum_abs[N + M + 1] = {};
+  for (int i = 0; i <= N; ++i)
+    for (int j = 0; j <= M; ++j) {
+      const double f = kF.f[i][j];
       const double t = f * p.c[i] * q.c[j];
       r.c[i + j] += t;
       sum_abs[i + j] += std::abs(t);
       r.e[i + j] += f * (std::abs(p.c[i]) * q.e[j] + p.e[i] * std::abs(q.c[j]) + p.e[i] * q.e[j]);
     }
   // Rounding of f, of the two products and of the accumulation of ≤ 13 terms.
-  for (int k = 0; k <= r.n; ++k) r.e[k] = (1 + 4 * kU) * r.e[k] + (r.n + 8) * kU * sum_abs[k];
+  for (int k = 0; k <= N + M; ++k) r.e[k] = (1 + 4 * kU) * r.e[k] + (N + M + 8) * kU * sum_abs[k];
   return r;
 }
 
 // s·p + t·q, both of the same degree; s and t exact.
-Poly lin(double s, const Poly& p, double t, const Poly& q) {
-  Poly r;
-  r.n = p.n;
-  for (int k = 0; k <= p.n; ++k) {
+template <int N>
+Poly<N> lin(double s, const Poly<N>& p, double t, const Poly<N>& q) {
+  Poly<N> r;
+  for (int k = 0; k <= N; ++k) {
     r.c[k] = s * p.c[k] + t * q.c[k];
     r.e[k] = (1 + 2 * kU) * (std::abs(s) * p.e[k] + std::abs(t) * q.e[k]) +
              2 * kU * (std::abs(s * p.c[k]) + std::abs(t * q.c[k]));
@@ -83,9 +95,8 @@ Poly lin(double s, const Poly& p, double t, const Poly& q) {
 }
 
 // Quadratic with coefficients wk·(axis·v_k); each dot product (of a difference) errs by ≤ 5u·Σ|terms|.
-Poly quad(double c0, double c1, double c2, double m0, double m1, double m2) {
-  Poly r;
-  r.n = 2;
+Poly<2> quad(double c0, double c1, double c2, double m0, double m1, double m2) {
+  Poly<2> r;
   r.c[0] = c0, r.c[1] = c1, r.c[2] = c2;
   r.e[0] = 5 * kU * m0, r.e[1] = 5 * kU * m1, r.e[2] = 5 * kU * m2;
   return r;
@@ -219,14 +230,14 @@ void subarc_circle_critical_poly(const SubArc& A, const SubArc& B, double coeff[
                 wk[1] * abs_dot(axis, v[1]), wk[2] * abs_dot(axis, v[2]));
   };
   const double one[3] = {1, 1, 1};
-  const Poly al = comp(X, P, wt), be = comp(Y, P, wt), ga = comp(Z, P, wt);
-  const Poly tx = comp(X, tau, one), ty = comp(Y, tau, one), tz = comp(Z, tau, one);
-  Poly W = quad(1, w, 1, 0, 0, 0);  // exact weights
-  const Poly Pp = mul(be, ty);                                                // b·b'
-  const Poly St = lin(1, mul(tx, W), k, lin(1, mul(al, tx), 1, mul(ga, tz)));  // S
-  const Poly Et = lin(2, mul(al, W), k, lin(1, mul(al, al), 1, mul(ga, ga)));  // E
-  const Poly Q = lin(1, mul(W, W), k, Et);                                     // 1 + κE
-  const Poly G = lin(1, mul(mul(Q, Pp), lin(k, Pp, 2, St)), 1, mul(Et, mul(St, St)));
+  const Poly<2> al = comp(X, P, wt), be = comp(Y, P, wt), ga = comp(Z, P, wt);
+  const Poly<2> tx = comp(X, tau, one), ty = comp(Y, tau, one), tz = comp(Z, tau, one);
+  const Poly<2> W = quad(1, w, 1, 0, 0, 0);  // exact weights
+  const Poly<4> Pp = mul(be, ty);                                                // b·b'
+  const Poly<4> St = lin(1.0, mul(tx, W), k, lin(1.0, mul(al, tx), 1.0, mul(ga, tz)));  // S
+  const Poly<4> Et = lin(2.0, mul(al, W), k, lin(1.0, mul(al, al), 1.0, mul(ga, ga)));  // E
+  const Poly<4> Q = lin(1.0, mul(W, W), k, Et);                                     // 1 + κE
+  const Poly<12> G = lin(1.0, mul(mul(Q, Pp), lin(k, Pp, 2.0, St)), 1.0, mul(Et, mul(St, St)));
   // bernstein_roots treats |c| ≤ 32u·magnitude as sign-ambiguous: pass twice the error bound.
   for (int i = 0; i <= 12; ++i) coeff[i] = G.c[i], magnitude[i] = 2 * G.e[i] / (32 * kU);
 }
