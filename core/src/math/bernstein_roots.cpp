@@ -1,5 +1,5 @@
 // Bernstein root isolation on [0, 1] (design note §4.2): Descartes' rule for Bernstein form,
-// de Casteljau subdivision to depth 50, Illinois refinement to |Δλ| ≤ 2^-50.
+// de Casteljau subdivision to depth 50, safeguarded Newton refinement to |Δλ| ≤ 2^-50.
 #include "cdecom/math/bernstein_roots.h"
 
 #include <algorithm>
@@ -66,32 +66,50 @@ void split(const Poly<D>& p, Poly<D>& left, Poly<D>& right) {
   }
 }
 
-// Exactly one simple root between f(0) = c_0 and f(1) = c_D of opposite signs: Illinois
-// (modified regula falsi), with a bisection step whenever two steps fail to halve the bracket.
+// Value and derivative at t by de Casteljau: the last two values of the scheme are the two
+// degree-(D−1) halves, whose difference times D is p'(t).
+template <int D>
+inline double eval_with_derivative(const double* coeff, double t, double& derivative) {
+  double c[D + 1];
+  for (int k = 0; k <= D; ++k) c[k] = coeff[k];
+  const double s = 1 - t;
+  for (int r = 1; r < D; ++r)
+    for (int k = 0; k <= D - r; ++k) c[k] = s * c[k] + t * c[k + 1];
+  derivative = D * (c[1] - c[0]);
+  return s * c[0] + t * c[1];
+}
+
+// Exactly one simple root between f(0) = c_0 and f(1) = c_D of opposite signs: Newton's method
+// kept inside the bracket (design note §4.2 names bisection or Illinois; Newton with the derivative
+// de Casteljau gives for free converges quadratically, and the bracket still ends ≤ 2^-50 wide).
+// A step that would leave the bracket, or would not halve the step before it, bisects instead.
 template <int D>
 double refine(const Poly<D>& p, double a, double b) {
-  double lo = 0, hi = 1, flo = p.c[0], fhi = p.c[D];
+  double lo = 0, hi = 1, flo = p.c[0];
   const double tol = kRootTol / (b - a);  // in the local parameter
-  int side = 0;
-  double width_before = 1;
-  for (int it = 0; it < 200 && hi - lo > tol; ++it) {
-    double x = (lo * fhi - hi * flo) / (fhi - flo);
-    if (it % 2 == 1) {
-      if (hi - lo > 0.5 * width_before) x = 0.5 * (lo + hi), side = 0;  // slow: bisect
-      width_before = hi - lo;
-    }
-    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
-    const double fx = eval<D>(p.c, x);
+  double x = p.c[0] / (p.c[0] - p.c[D]);  // regula falsi from the ends
+  if (!(x > lo && x < hi)) x = 0.5;
+  double last_step = 1;
+  for (int it = 0; it < 200; ++it) {
+    double df;
+    const double fx = eval_with_derivative<D>(p.c, x, df);
     if (fx == 0) return a + x * (b - a);
-    if ((fx < 0) == (flo < 0)) {
+    if ((fx < 0) == (flo < 0))
       lo = x, flo = fx;
-      if (side == -1) fhi *= 0.5;  // Illinois: halve the value at the stale end
-      side = -1;
-    } else {
-      hi = x, fhi = fx;
-      if (side == 1) flo *= 0.5;
-      side = 1;
+    else
+      hi = x;
+    if (!(hi - lo > tol)) break;
+    double step = fx / df;
+    // Newton converges from one side and leaves the bracket's far end behind: once the step is
+    // below the tolerance, aim a little past the root so the next value brackets it from there.
+    if (std::abs(step) < tol) step += std::copysign(0.5 * tol, step);
+    double next = x - step;
+    if (!(next > lo && next < hi) || !(std::abs(step) <= 0.5 * last_step)) {  // also df = 0 (inf or nan)
+      next = 0.5 * (lo + hi);
+      step = x - next;
     }
+    last_step = std::abs(step);
+    x = next;
   }
   return a + 0.5 * (lo + hi) * (b - a);
 }
