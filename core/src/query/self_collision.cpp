@@ -1,5 +1,5 @@
 // Whole-arm self-collision (motion-and-planning.md §4): the counted pieces of each section pair per
-// the rule in self_collision.h, sub-arc pairs culled by their chord spheres (§4.5 of
+// the rule in self_collision.h, sub-arc pairs culled by their chord spheres and capsules (§4.5 of
 // exact-algorithm.md), the rest by the exact sub-arc–sub-arc kernel.
 #include "cdecom/query/self_collision.h"
 
@@ -36,13 +36,16 @@ int counted_pieces(const PreparedArm& arm, int i, int j, Range ra[2], Range rb[2
   return parts.n;
 }
 
-// A sub-arc of section `s` restricted to [lo, hi] (section arc length), with its chord sphere and
-// chord capsule.
+// Sub-arc a of the arm restricted to [lo, hi] (section arc length), with the chord sphere and chord
+// capsule of the piece: a piece of turning φ lies within (c/2)·tan(φ/4) of its chord c, and
+// tan(φ/4) ≤ the whole sub-arc's sagitta over its half-chord. The restricted sub-arc itself is made
+// only for the pairs that reach the kernel (piece_arc): most pairs are culled before.
 struct Piece {
-  SubArc arc;
+  int a = -1;
+  double lo = 0, hi = 0;
+  bool whole = false;
   Sphere sphere;
   Capsule capsule;
-  double sigma0 = 0;  // section arc length of the piece start
   bool valid = false;
 };
 
@@ -50,19 +53,33 @@ Piece restrict_arc(const PreparedArm& arm, int a, const Range& r) {
   Piece p;
   const SubArc& arc = arm.arcs[a];
   const double s0 = arc.index * arc.len, s1 = s0 + arc.len;
-  const double lo = std::max(s0, r.lo), hi = std::min(s1, r.hi);
-  if (!(hi > lo)) return p;
+  p.lo = std::max(s0, r.lo), p.hi = std::min(s1, r.hi);
+  if (!(p.hi > p.lo)) return p;
   p.valid = true;
-  if (lo == s0 && hi == s1) {
-    p.arc = arc, p.sphere = arm.arc_spheres[a], p.sigma0 = s0;
-  } else {
-    p.arc = make_subarc(arc.f0 * arc_transform(arc.kappa, lo - s0), arc.kappa, hi - lo, 0);
-    p.arc.w = arc.w, p.arc.section = arc.section, p.arc.index = arc.index, p.arc.count = arc.count;
-    p.sphere = subarc_sphere(p.arc);
-    p.sigma0 = lo;
+  p.a = a;
+  p.whole = p.lo == s0 && p.hi == s1;
+  const Capsule whole = subarc_capsule(arc);
+  if (p.whole) {
+    p.sphere = arm.arc_spheres[a], p.capsule = whole;
+    return p;
   }
-  p.capsule = subarc_capsule(p.arc);
+  const Vec3 e0 = backbone_point(arc.f0, arc.kappa, p.lo - s0), e1 = backbone_point(arc.f0, arc.kappa, p.hi - s0);
+  const double half = 0.5 * (e1 - e0).norm(), half_whole = 0.5 * (arc.B2 - arc.B0).norm();
+  const double slack = 1e-14 * (e0.cwiseAbs().maxCoeff() + e1.cwiseAbs().maxCoeff() + arc.len);
+  p.sphere.centre = 0.5 * (e0 + e1);
+  p.sphere.radius = half * (1 + 1e-12) + slack;
+  p.capsule.a = e0, p.capsule.b = e1;
+  p.capsule.radius = half_whole > 0 ? half * std::min(1.0, whole.radius / half_whole) * (1 + 1e-12) + slack : whole.radius;
   return p;
+}
+
+SubArc piece_arc(const PreparedArm& arm, const Piece& p) {
+  const SubArc& arc = arm.arcs[p.a];
+  if (p.whole) return arc;
+  const double s0 = arc.index * arc.len;
+  SubArc out = make_subarc(arc.f0 * arc_transform(arc.kappa, p.lo - s0), arc.kappa, p.hi - p.lo, 0);
+  out.w = arc.w, out.section = arc.section, out.index = arc.index, out.count = arc.count;
+  return out;
 }
 
 struct Found {
@@ -72,7 +89,7 @@ struct Found {
   Vec3 ta = Vec3::Zero(), tb = Vec3::Zero();  // backbone tangents there (flat-cap exactness)
 };
 
-// Searches every counted sub-arc pair, best-first: all pairs that survive the chord-sphere bounds
+// Searches every counted sub-arc pair, best-first: all pairs that survive the chord-sphere and capsule bounds
 // are collected with their lower bounds, then the kernel runs in increasing bound order until the
 // bound exceeds the best found, so most pairs never reach it. stop_below: return as soon as a tube
 // distance ≤ it is found; prune_above: skip pairs whose lower bound exceeds it (or the best so far).
@@ -100,14 +117,14 @@ Found search(const PreparedArm& arm, double stop_below, double prune_above, int 
       if (si.backbone_box.exteriorDistance(sj.backbone_box) - W > prune_above) continue;
       for (int p = 0; p < np; ++p)
         for (int a = si.first_arc; a < si.first_arc + si.arc_count; ++a) {
-          Piece A = restrict_arc(arm, a, ra[p]);
+          const Piece A = restrict_arc(arm, a, ra[p]);
           if (!A.valid) continue;
           const int ia = static_cast<int>(pieces.size());
           bool kept = false;
           for (int b = sj.first_arc; b < sj.first_arc + sj.arc_count; ++b) {
             const Sphere& sb0 = arm.arc_spheres[b];
             if ((A.sphere.centre - sb0.centre).norm() - A.sphere.radius - sb0.radius - W > prune_above) continue;
-            Piece B = restrict_arc(arm, b, rb[p]);
+            const Piece B = restrict_arc(arm, b, rb[p]);
             if (!B.valid) continue;
             double lb = (A.sphere.centre - B.sphere.centre).norm() - A.sphere.radius - B.sphere.radius - W;
             if (lb > prune_above) continue;
@@ -129,12 +146,13 @@ Found search(const PreparedArm& arm, double stop_below, double prune_above, int 
     if (c.lb > std::min(best.d, prune_above)) break;
     const Piece& A = pieces[static_cast<std::size_t>(c.a)];
     const Piece& B = pieces[static_cast<std::size_t>(c.b)];
-    const SubArcSubArcResult r = distance_subarc_subarc(A.arc, B.arc);
+    const SubArc arc_a = piece_arc(arm, A), arc_b = piece_arc(arm, B);
+    const SubArcSubArcResult r = distance_subarc_subarc(arc_a, arc_b);
     const double d = r.distance - (arm.sections[c.i].w + arm.sections[c.j].w);
     if (d < best.d) {
       best.d = d, best.sa = c.i, best.sb = c.j, best.pa = r.on_a, best.pb = r.on_b;
-      best.ta = backbone_tangent(A.arc.f0, A.arc.kappa, r.sigma_a);
-      best.tb = backbone_tangent(B.arc.f0, B.arc.kappa, r.sigma_b);
+      best.ta = backbone_tangent(arc_a.f0, arc_a.kappa, r.sigma_a);
+      best.tb = backbone_tangent(arc_b.f0, arc_b.kappa, r.sigma_b);
       if (d <= stop_below) return best;
     }
   }
