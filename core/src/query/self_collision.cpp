@@ -91,9 +91,9 @@ struct Found {
 
 // Searches every counted sub-arc pair, best-first: all pairs that survive the chord-sphere and
 // chord-capsule bounds are collected with their lower bounds, then the kernel runs in increasing
-// bound order until the bound exceeds the best found, so most pairs never reach it. stop_below: return as soon as a tube
-// distance ≤ it is found; prune_above: skip pairs whose lower bound exceeds it (or the best so far).
-// only_a ≥ 0: only the pair (only_a, only_b).
+// bound order until the bound exceeds the best found, so most pairs never reach it. stop_below:
+// return as soon as a tube distance ≤ it is found; prune_above: skip pairs whose lower bound
+// exceeds it (or the best so far). only_a ≥ 0: only the pair (only_a, only_b).
 Found search(const PreparedArm& arm, double stop_below, double prune_above, int only_a = -1, int only_b = -1) {
   struct Candidate {
     double lb;
