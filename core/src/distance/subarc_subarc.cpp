@@ -82,6 +82,24 @@ Poly<N + M> mul(const Poly<N>& p, const Poly<M>& q) {
   return r;
 }
 
+// p², with each cross term i < j once, doubled (exactly): the same bound as mul(p, p), fewer terms.
+template <int N>
+Poly<2 * N> square(const Poly<N>& p) {
+  static constexpr ProductFactors<N, N> kF;
+  Poly<2 * N> r;
+  double sum_abs[2 * N + 1] = {};
+  for (int i = 0; i <= N; ++i)
+    for (int j = i; j <= N; ++j) {
+      const double f = (i == j ? 1 : 2) * kF.f[i][j];
+      const double t = f * p.c[i] * p.c[j];
+      r.c[i + j] += t;
+      sum_abs[i + j] += std::abs(t);
+      r.e[i + j] += f * (std::abs(p.c[i]) * p.e[j] + p.e[i] * std::abs(p.c[j]) + p.e[i] * p.e[j]);
+    }
+  for (int k = 0; k <= 2 * N; ++k) r.e[k] = (1 + 4 * kU) * r.e[k] + (2 * N + 8) * kU * sum_abs[k];
+  return r;
+}
+
 // s·p + t·q, both of the same degree; s and t exact.
 template <int N>
 Poly<N> lin(double s, const Poly<N>& p, double t, const Poly<N>& q) {
@@ -235,9 +253,9 @@ void subarc_circle_critical_poly(const SubArc& A, const SubArc& B, double coeff[
   const Poly<2> W = quad(1, w, 1, 0, 0, 0);  // exact weights
   const Poly<4> Pp = mul(be, ty);                                                // b·b'
   const Poly<4> St = lin(1.0, mul(tx, W), k, lin(1.0, mul(al, tx), 1.0, mul(ga, tz)));  // S
-  const Poly<4> Et = lin(2.0, mul(al, W), k, lin(1.0, mul(al, al), 1.0, mul(ga, ga)));  // E
-  const Poly<4> Q = lin(1.0, mul(W, W), k, Et);                                     // 1 + κE
-  const Poly<12> G = lin(1.0, mul(mul(Q, Pp), lin(k, Pp, 2.0, St)), 1.0, mul(Et, mul(St, St)));
+  const Poly<4> Et = lin(2.0, mul(al, W), k, lin(1.0, square(al), 1.0, square(ga)));  // E
+  const Poly<4> Q = lin(1.0, square(W), k, Et);                                     // 1 + κE
+  const Poly<12> G = lin(1.0, mul(mul(Q, Pp), lin(k, Pp, 2.0, St)), 1.0, mul(Et, square(St)));
   // bernstein_roots treats |c| ≤ 32u·magnitude as sign-ambiguous: pass twice the error bound.
   for (int i = 0; i <= 12; ++i) coeff[i] = G.c[i], magnitude[i] = 2 * G.e[i] / (32 * kU);
 }
