@@ -6,6 +6,7 @@
 
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/kinematics/stable_functions.h"
+#include "subarc_point.h"
 
 namespace cdecom {
 
@@ -20,10 +21,8 @@ PointSubArcResult distance_point_subarc(const Vec3& p, const SubArc& arc) {
   }
 
   // Local coordinates in the start frame (origin B0, x outward normal, y binormal, z tangent).
-  const Vec3 q = p - arc.f0.translation();
-  const double a = q.dot(arc.f0.linear().col(0));
-  const double b = q.dot(arc.f0.linear().col(1));
-  const double c = q.dot(arc.f0.linear().col(2));
+  const detail::ArcLocal q = detail::arc_local(p, arc);
+  const double a = q.a, b = q.b, c = q.c;
   const double k = arc.kappa;
   const double g = 1 + k * a;
   // g ≤ 0: p is on the axis or behind it; its angle is ≥ 90° from the start, so only the
@@ -35,8 +34,7 @@ PointSubArcResult distance_point_subarc(const Vec3& p, const SubArc& arc) {
   if (!(sigma > 0 && sigma < arc.len)) return r;
 
   // Radial offset from the circle with the cancellation removed (§2 step 2).
-  const double kc = k * c;
-  const double drho = (2 * a + k * (a * a + c * c)) / (1 + std::sqrt(g * g + kc * kc));
+  const double drho = detail::radial_offset(q, k);
   const double d_int = std::sqrt(drho * drho + b * b);
   if (d_int < r.distance) {
     r.distance = d_int;

@@ -64,21 +64,30 @@ struct ProductFactors {
   }
 };
 
+// One product term f·p_i·q_j into coefficient i + j, with its propagated error (first order) and
+// the |term| whose rounding the final pass bounds.
+template <int N, int M, int R>
+inline void add_term(Poly<R>& r, double* sum_abs, double f, const Poly<N>& p, int i, const Poly<M>& q, int j) {
+  const double t = f * p.c[i] * q.c[j];
+  r.c[i + j] += t;
+  sum_abs[i + j] += std::abs(t);
+  r.e[i + j] += f * (std::abs(p.c[i]) * q.e[j] + p.e[i] * std::abs(q.c[j]) + p.e[i] * q.e[j]);
+}
+
+// Rounding of f, of the two products and of the accumulation of ≤ 13 terms.
+template <int R>
+inline void finish_product(Poly<R>& r, const double* sum_abs) {
+  for (int k = 0; k <= R; ++k) r.e[k] = (1 + 4 * kU) * r.e[k] + (R + 8) * kU * sum_abs[k];
+}
+
 template <int N, int M>
 Poly<N + M> mul(const Poly<N>& p, const Poly<M>& q) {
   static constexpr ProductFactors<N, M> kF;
   Poly<N + M> r;
   double sum_abs[N + M + 1] = {};
   for (int i = 0; i <= N; ++i)
-    for (int j = 0; j <= M; ++j) {
-      const double f = kF.f[i][j];
-      const double t = f * p.c[i] * q.c[j];
-      r.c[i + j] += t;
-      sum_abs[i + j] += std::abs(t);
-      r.e[i + j] += f * (std::abs(p.c[i]) * q.e[j] + p.e[i] * std::abs(q.c[j]) + p.e[i] * q.e[j]);
-    }
-  // Rounding of f, of the two products and of the accumulation of ≤ 13 terms.
-  for (int k = 0; k <= N + M; ++k) r.e[k] = (1 + 4 * kU) * r.e[k] + (N + M + 8) * kU * sum_abs[k];
+    for (int j = 0; j <= M; ++j) add_term(r, sum_abs, kF.f[i][j], p, i, q, j);
+  finish_product(r, sum_abs);
   return r;
 }
 
@@ -89,14 +98,8 @@ Poly<2 * N> square(const Poly<N>& p) {
   Poly<2 * N> r;
   double sum_abs[2 * N + 1] = {};
   for (int i = 0; i <= N; ++i)
-    for (int j = i; j <= N; ++j) {
-      const double f = (i == j ? 1 : 2) * kF.f[i][j];
-      const double t = f * p.c[i] * p.c[j];
-      r.c[i + j] += t;
-      sum_abs[i + j] += std::abs(t);
-      r.e[i + j] += f * (std::abs(p.c[i]) * p.e[j] + p.e[i] * std::abs(p.c[j]) + p.e[i] * p.e[j]);
-    }
-  for (int k = 0; k <= 2 * N; ++k) r.e[k] = (1 + 4 * kU) * r.e[k] + (2 * N + 8) * kU * sum_abs[k];
+    for (int j = i; j <= N; ++j) add_term(r, sum_abs, (i == j ? 1 : 2) * kF.f[i][j], p, i, p, j);
+  finish_product(r, sum_abs);
   return r;
 }
 
@@ -215,14 +218,11 @@ void interior_search(const SubArc& A, const SubArc& B, const ChordBall* qb, doub
   best.r.truncated = true;
 }
 
-// Distance from p to the full circle of `arc` (its line when κ = 0), by the centre-free formula of
-// the header comment: in the start frame, b² + ρ² with ρ = E/(1 + D).
+// Distance from p to the full circle of `arc` (its line when κ = 0): √(b² + ρ²) in the start frame.
 double distance_to_circle(const Vec3& p, const SubArc& arc) {
-  const Vec3 d = p - arc.f0.translation();
-  const double a = arc.f0.linear().col(0).dot(d), b = arc.f0.linear().col(1).dot(d), c = arc.f0.linear().col(2).dot(d);
-  const double E = 2 * a + arc.kappa * (a * a + c * c);
-  const double rho = E / (1 + std::sqrt(std::max(0.0, 1 + arc.kappa * E)));
-  return std::sqrt(b * b + rho * rho);
+  const detail::ArcLocal q = detail::arc_local(p, arc);
+  const double rho = detail::radial_offset(q, arc.kappa);
+  return std::sqrt(q.b * q.b + rho * rho);
 }
 
 }  // namespace

@@ -37,14 +37,23 @@ void emit(BernsteinRoots& out, double x) {
   out.root[out.count++] = x;
 }
 
+// Value and derivative at t by de Casteljau: the last two values of the scheme are the two
+// degree-(D−1) halves, whose difference times D is p'(t).
 template <int D>
-inline double eval(const double* coeff, double t) {
+inline double eval_with_derivative(const double* coeff, double t, double& derivative) {
   double c[D + 1];
   for (int k = 0; k <= D; ++k) c[k] = coeff[k];
   const double s = 1 - t;
-  for (int r = 1; r <= D; ++r)
+  for (int r = 1; r < D; ++r)
     for (int k = 0; k <= D - r; ++k) c[k] = s * c[k] + t * c[k + 1];
-  return c[0];
+  derivative = D * (c[1] - c[0]);
+  return s * c[0] + t * c[1];
+}
+
+template <int D>
+inline double eval(const double* coeff, double t) {
+  double unused;
+  return eval_with_derivative<D>(coeff, t, unused);
 }
 
 // Split p on [0,1] at 1/2 into left and right halves (de Casteljau).
@@ -64,19 +73,6 @@ void split(const Poly<D>& p, Poly<D>& left, Poly<D>& right) {
     left.c[r] = c[0], left.m[r] = m[0];
     right.c[D - r] = c[D - r], right.m[D - r] = m[D - r];
   }
-}
-
-// Value and derivative at t by de Casteljau: the last two values of the scheme are the two
-// degree-(D−1) halves, whose difference times D is p'(t).
-template <int D>
-inline double eval_with_derivative(const double* coeff, double t, double& derivative) {
-  double c[D + 1];
-  for (int k = 0; k <= D; ++k) c[k] = coeff[k];
-  const double s = 1 - t;
-  for (int r = 1; r < D; ++r)
-    for (int k = 0; k <= D - r; ++k) c[k] = s * c[k] + t * c[k + 1];
-  derivative = D * (c[1] - c[0]);
-  return s * c[0] + t * c[1];
 }
 
 // Exactly one simple root between f(0) = c_0 and f(1) = c_D of opposite signs: Newton's method
