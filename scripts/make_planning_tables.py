@@ -150,7 +150,7 @@ def plot_breakdown(rows, plots):
     plt.close(fig)
 
 
-def make(build, results_dir, raw, names=None, profile_name=None, profile=None):
+def make(build, results_dir, raw, names=None, profile_name=None, profile=None, missing=()):
     rows = read_runs(raw, names)
     if not rows:
         sys.exit("make_planning_tables: no runs under %s" % raw)
@@ -163,6 +163,8 @@ def make(build, results_dir, raw, names=None, profile_name=None, profile=None):
                             "solved a run and this method solved none; time quartiles over solved runs; checking "
                             "share: time in state and motion checks over planning time, all runs; ompl-discrete:R is "
                             "OMPL's longestValidSegmentFraction (of the state space's extent)"}
+    # A partial run (tasks still missing) says so in its sidecar and caption, never silently.
+    extra["tasks_done"], extra["tasks_missing"] = len(names) if names else None, list(missing)
     if profile_name:
         extra["profile"] = profile_name
         extra["profile_settings"] = profile
@@ -173,7 +175,9 @@ def make(build, results_dir, raw, names=None, profile_name=None, profile=None):
                         "Planning with OMPL: each method as the validity checker, motions certified or discrete; "
                         "every returned path certified (self-collision %s; with it on, every method's states and "
                         "motions and the certification also count self-collision, by the exact self query)"
-                        % "/".join(sorted({row[4] for row in table})))
+                        % "/".join(sorted({row[4] for row in table})) +
+                        ("; partial: %d of %d tasks, the missing named in the sidecar" %
+                         (len(names), len(names) + len(missing)) if missing else ""))
     results.write_atomically(os.path.join(tables, "planning_summary.records.json"), json.dumps(records, indent=1) + "\n")
     plot(rows, os.path.join(results_dir, "plots"))
     plot_breakdown(rows, os.path.join(results_dir, "plots"))

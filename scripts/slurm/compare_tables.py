@@ -10,8 +10,14 @@ import sys
 
 # Columns that hold times, or are decided by times (a ratio of times, the fastest variant).
 TIMING = re.compile(r"(_ms|_us)(_|$)|seconds|^value$|ratio_to_exact$|^best$")
-# headline_ratios names each family's fastest correct variant in its ratio and numerator.
-TIMING_IN = {"headline_ratios.csv": {"ratio", "numerator"}}
+# headline_ratios names each family's fastest correct variant in its ratio and numerator. A planner
+# stops at a time limit: what it solves, how long its paths are and how many checks it makes all
+# follow from the machine's speed, so the planning summary compares its rows (which scene, planner,
+# method, motion, limit, problems and runs), not their outcomes.
+TIMING_IN = {"headline_ratios.csv": {"ratio", "numerator"},
+             "planning_summary.csv": {"solved %", "correct %", "wrong paths", "fails where exact solves",
+                                      "time median s", "time q1 s", "time q3 s", "length median",
+                                      "collision checks median", "checking share %"}}
 
 
 def load(path):
