@@ -218,6 +218,21 @@ void interior_search(const SubArc& A, const SubArc& B, const ChordBall* qb, doub
   best.r.truncated = true;
 }
 
+// A slab of width d between the arcs, for the best pair (p, q) so far: with n = (p − q)/|p − q|,
+// |x − y| ≥ n·(x − y) = |p − q| + n·(x − p) − n·(y − q) for all x on A, y on B. When the
+// supports min_A n·(x − p) and max_B n·(y − q) are 0 (to within their rounding), no pair is closer
+// than the best one and no interior search is needed. Most pairs whose closest points include an
+// end are decided so, at the cost of two supports instead of the degree-12 polynomial.
+bool slab_separates(const SubArc& A, const SubArc& B, const SubArcSubArcResult& best) {
+  const Vec3 diff = best.on_a - best.on_b;
+  const double len = diff.norm();  // any unit n gives a bound: normalised by its own length
+  if (!(len > 0)) return false;
+  const Vec3 n = diff / len;
+  const double lower = len - subarc_support(A, -n, best.on_a) - subarc_support(B, n, best.on_b);
+  // Each support rounds by a few u of the arc's extent (its terms are differences from p or q).
+  return lower >= best.distance - 16 * kU * (A.len + B.len + best.distance);
+}
+
 // Distance from p to the full circle of `arc` (its line when κ = 0): √(b² + ρ²) in the start frame.
 double distance_to_circle(const Vec3& p, const SubArc& arc) {
   const detail::ArcLocal q = detail::arc_local(p, arc);
@@ -226,6 +241,17 @@ double distance_to_circle(const Vec3& p, const SubArc& arc) {
 }
 
 }  // namespace
+
+double subarc_support(const SubArc& arc, const Vec3& n, const Vec3& o) {
+  // In the start frame n·(x − B0) = (n_x(cos φ − 1) + n_z sin φ)/κ with φ = κσ: one sinusoid over
+  // a bend ≤ π/2. Its maximum is an end, or the stationary point where the slope n·t turns from
+  // rising (n·t0 > 0) to falling (n·t1 < 0), at offset n_z²/(|κ|(r + |n_x|)), r = √(n_x² + n_z²)
+  // (the form without cancellation as κ → 0; n_x has the sign of κ there).
+  const double h0 = n.dot(arc.B0 - o), h = std::max(h0, n.dot(arc.B2 - o));
+  if (!(n.dot(arc.t0) > 0 && n.dot(arc.t1) < 0) || arc.kappa == 0) return h;
+  const double nx = n.dot(arc.f0.linear().col(0)), nz = n.dot(arc.t0);
+  return std::max(h, h0 + nz * nz / (std::abs(arc.kappa) * (std::hypot(nx, nz) + std::abs(nx))));
+}
 
 double subarc_sigma_of_lambda(const SubArc& arc, double lambda) {
   // λ = ½(1 + tan(x)/tan(y)) with x = κ(2σ − ℓ)/4, y = κℓ/4 (subarc_triangle.cpp), solved for σ
@@ -292,7 +318,7 @@ SubArcSubArcResult distance_subarc_subarc(const SubArc& A, const SubArc& B) {
   for (int i = 0; i < 4 && !may_win; ++i)
     for (int j = 0; j < 4 && !may_win; ++j)
       may_win = (qa[i].centre - qb[j].centre).norm() - qa[i].radius - qb[j].radius < best.r.distance;
-  if (!may_win) return best.r;
+  if (!may_win || slab_separates(A, B, best.r)) return best.r;
 
   // When an end of A lies on B's circle (adjacent sections at their joint: the joint is on both
   // circles) the polynomial has a multiple root there, which the isolation follows to its depth
