@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "cdecom/bvh/arm_bounds.h"
@@ -163,6 +164,55 @@ TEST(ArmBounds, SubArcCapsuleHoldsTheArcWithTheTrigonometricSagitta) {
       }
     }
   }
+}
+
+// The support max n·(x − o) of a quarter circle, analytically: toward the middle of the arc it is
+// attained there (interior), away from it at both ends, against the start tangent at the start,
+// along the binormal everywhere, tilted off the plane at the in-plane direction's maximum.
+TEST(ArmBounds, SupportOfAQuarterCircleAnalytic) {
+  const double R = 0.4, half_pi = 2 * std::atan(1.0);
+  Frame F = Frame::Identity();  // start (R, 0, 0), outward +x, tangent +z: the arc about the origin
+  F.linear().col(0) = Vec3(1, 0, 0), F.linear().col(1) = Vec3(0, -1, 0), F.linear().col(2) = Vec3(0, 0, 1);
+  F.translation() = Vec3(R, 0, 0);
+  const SubArc a = make_subarc(F, 1 / R, R * half_pi, 0);  // to (0, 0, R)
+  const Vec3 o(0.1, -0.2, 0.3), mid = Vec3(1, 0, 1).normalized();
+  EXPECT_NEAR(subarc_support(a, mid, o), R - mid.dot(o), 1e-15);
+  EXPECT_NEAR(subarc_support(a, -mid, o), -R * std::sqrt(0.5) + mid.dot(o), 1e-15);
+  EXPECT_NEAR(subarc_support(a, Vec3(0, 0, -1), o), o.z(), 1e-15);
+  EXPECT_NEAR(subarc_support(a, Vec3(0, 1, 0), o), -o.y(), 1e-15);
+  const Vec3 tilt = Vec3(std::cos(0.3), 0.2, std::sin(0.3)).normalized();
+  EXPECT_NEAR(subarc_support(a, tilt, o), R * Vec3(tilt.x(), 0, tilt.z()).norm() - tilt.dot(o), 1e-15);
+}
+
+// Against dense sampling over random sub-arcs (both bends, straight, nearly straight, quarter
+// turns, far from the origin) and directions: never below a sampled point, never above the
+// sampling by more than its resolution; the interior maximum is reached in many of them.
+TEST(ArmBounds, SupportAgainstDenseSampling) {
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double half_pi = 2 * std::atan(1.0);
+  int interior = 0, arcs = 0;
+  for (int c = 0; c < cases(1500); ++c) {
+    Arm arm;
+    arm.base.translation() = (c % 7 == 0 ? 50.0 : 1.0) * random_unit(rng);
+    const double len = 0.01 + 0.6 * u(rng), pick = u(rng);
+    const double kappa = pick < 0.1 ? 0.0 : pick < 0.2 ? (u(rng) - 0.5) * 1e-9
+                                      : pick < 0.3 ? half_pi / len : (2 * u(rng) - 1) * half_pi / len;
+    arm.sections = {{kappa, len, 2 * half_pi * (2 * u(rng) - 1), 0.03}};
+    for (const SubArc& a : make_subarcs(arm, forward_kinematics(arm))) {
+      const Vec3 n = random_unit(rng), o = a.B0 + 0.5 * random_unit(rng);
+      const double s = subarc_support(a, n, o);
+      const int samples = 2000;
+      double best = -std::numeric_limits<double>::infinity();
+      for (int k = 0; k <= samples; ++k) best = std::max(best, n.dot(backbone_point(a.f0, a.kappa, k * a.len / samples) - o));
+      const double h = a.len / samples, tol = 1e-13 * (1 + a.B0.cwiseAbs().maxCoeff());
+      EXPECT_GE(s, best - tol) << "case " << c;
+      EXPECT_LE(s, best + std::abs(a.kappa) * h * h + tol) << "case " << c;  // sampling misses ≤ κh²/8
+      interior += best > std::max(n.dot(a.B0 - o), n.dot(a.B2 - o)) + 1e-9;
+      ++arcs;
+    }
+  }
+  EXPECT_GT(interior, arcs / 20);
 }
 
 TEST(ArmBounds, PieceShapeRecurrenceStaysFarWithinItsSlack) {

@@ -212,41 +212,4 @@ TEST(SubArcSubArc, PropertyAtAJointAgainstDenseSampling) {
   EXPECT_GT(structural, n / 2);
 }
 
-// The support max n·(x − o) of a quarter circle, analytically: toward the middle of the arc it is
-// attained there (interior), toward its start tangent's reverse at the start, sideways at an end.
-TEST(SubArcSupport, QuarterCircleAnalytic) {
-  const double R = 0.4;
-  const SubArc a = circle_arc(R, 0, kPi / 2);  // from (R, 0, 0) to (0, 0, R) about the origin
-  const Vec3 o(0.1, -0.2, 0.3), mid = Vec3(1, 0, 1).normalized();
-  EXPECT_NEAR(subarc_support(a, mid, o), R - mid.dot(o), 1e-15);                  // interior maximum
-  EXPECT_NEAR(subarc_support(a, -mid, o), -R * std::sqrt(0.5) + mid.dot(o), 1e-15);  // both ends
-  EXPECT_NEAR(subarc_support(a, Vec3(0, 0, -1), o), 0 + o.z(), 1e-15);            // the start
-  EXPECT_NEAR(subarc_support(a, Vec3(0, 1, 0), o), -o.y(), 1e-15);                // all of it
-  const Vec3 tilt = Vec3(std::cos(0.3), 0.2, std::sin(0.3)).normalized();        // interior, off-plane
-  EXPECT_NEAR(subarc_support(a, tilt, o), R * Vec3(tilt.x(), 0, tilt.z()).norm() - tilt.dot(o), 1e-15);
-}
-
-// Against dense sampling over random sub-arcs (both bends, straight and nearly straight) and
-// directions: never below a sampled point, never above the densest sampling by more than its
-// resolution; the interior maximum is reached in many of them.
-TEST(SubArcSupport, PropertyAgainstDenseSampling) {
-  std::mt19937_64 rng(20261222);
-  int interior = 0;
-  const int n = 4000;
-  for (int it = 0; it < n; ++it) {
-    SubArc a = random_subarc(rng);
-    if (it % 10 == 0) a = make_subarc(a.f0, 1e-9 * a.kappa, a.len, 0);
-    const Vec3 dir = random_unit(rng), o = a.B0 + 0.5 * random_unit(rng);
-    const double s = subarc_support(a, dir, o);
-    const int samples = 4000;
-    double best = -1e300;
-    for (int k = 0; k <= samples; ++k) best = std::max(best, dir.dot(arc_point(a, a.len * k / samples) - o));
-    const double h = a.len / samples, tol = 1e-13;
-    ASSERT_GE(s, best - tol) << "arc " << it;
-    ASSERT_LE(s, best + std::abs(a.kappa) * h * h + tol) << "arc " << it;  // sampling misses ≤ κh²/8
-    interior += best > std::max(dir.dot(a.B0 - o), dir.dot(a.B2 - o)) + 1e-9;
-  }
-  EXPECT_GT(interior, n / 20);
-}
-
 }  // namespace

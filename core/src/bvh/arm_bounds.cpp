@@ -126,24 +126,37 @@ Eigen::AlignedBox3d section_backbone_box(const Frame& F, const Section& sec) {
   return box;
 }
 
+namespace {
+
+// n·(x − B0) at the stationary point of a direction whose start-frame components are (n_x, n_z)
+// (x the outward normal, z the tangent), where n·t turns from rising to falling: in the frame
+// n·(x − B0) = (n_x(cos φ − 1) + n_z sin φ)/κ, φ = κσ, whose maximum there is (R − s)/|κ| with
+// R = |(n_x, n_z)|, s = sgn κ·n_x, written n_z²/(R + s) when s > 0 (no cancellation as κ → 0).
+inline double stationary_rise(double nx, double nz, double kappa) {
+  const double s = kappa > 0 ? nx : -nx, R = std::hypot(nx, nz);
+  return (s > 0 ? nz * nz / (R + s) : R - s) * (1 / std::abs(kappa));
+}
+
+}  // namespace
+
+double subarc_support(const SubArc& arc, const Vec3& n, const Vec3& o) {
+  const double h0 = n.dot(arc.B0 - o), h = std::max(h0, n.dot(arc.B2 - o));
+  if (!(n.dot(arc.t0) > 0 && n.dot(arc.t1) < 0) || arc.kappa == 0) return h;
+  return std::max(h, h0 + stationary_rise(n.dot(arc.f0.linear().col(0)), n.dot(arc.t0), arc.kappa));
+}
+
 Eigen::AlignedBox3d subarc_backbone_box(const SubArc& arc) {
   Eigen::AlignedBox3d box;
   box.extend(arc.B0);
   box.extend(arc.B2);
   if (arc.kappa == 0) return box;
   const Vec3 x = arc.f0.linear().col(0), z = arc.f0.linear().col(2);
-  const double sgn = arc.kappa > 0 ? 1.0 : -1.0, inv = 1 / std::abs(arc.kappa);
   for (int k = 0; k < 3; ++k) {
     const double g0 = arc.t0[k], g1 = arc.t1[k];  // dB_k/dσ at the ends
-    if (!((g0 > 0 && g1 < 0) || (g0 < 0 && g1 > 0))) continue;
-    const double xs = sgn * x[k], R = std::hypot(x[k], z[k]);
-    if (g0 > 0) {  // rises then falls: the maximum, R − xs = z²/(R + xs) when xs > 0
-      const double up = xs > 0 ? z[k] * z[k] / (R + xs) : R - xs;
-      box.max()[k] = std::max(box.max()[k], arc.B0[k] + up * inv);
-    } else {  // falls then rises: the minimum, R + xs = z²/(R − xs) when xs < 0
-      const double down = xs < 0 ? z[k] * z[k] / (R - xs) : R + xs;
-      box.min()[k] = std::min(box.min()[k], arc.B0[k] - down * inv);
-    }
+    if (g0 > 0 && g1 < 0)  // rises then falls: the maximum
+      box.max()[k] = std::max(box.max()[k], arc.B0[k] + stationary_rise(x[k], z[k], arc.kappa));
+    else if (g0 < 0 && g1 > 0)  // falls then rises: the minimum, the maximum along −e_k
+      box.min()[k] = std::min(box.min()[k], arc.B0[k] - stationary_rise(-x[k], -z[k], arc.kappa));
   }
   return box;
 }

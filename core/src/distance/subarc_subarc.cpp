@@ -18,6 +18,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cdecom/bvh/arm_bounds.h"
 #include "cdecom/distance/point_subarc.h"
 #include "cdecom/kinematics/stable_functions.h"
 #include "cdecom/math/bernstein_roots.h"
@@ -241,17 +242,6 @@ double distance_to_circle(const Vec3& p, const SubArc& arc) {
 }
 
 }  // namespace
-
-double subarc_support(const SubArc& arc, const Vec3& n, const Vec3& o) {
-  // In the start frame n·(x − B0) = (n_x(cos φ − 1) + n_z sin φ)/κ with φ = κσ: one sinusoid over
-  // a bend ≤ π/2. Its maximum is an end, or the stationary point where the slope n·t turns from
-  // rising (n·t0 > 0) to falling (n·t1 < 0), at offset n_z²/(|κ|(r + |n_x|)), r = √(n_x² + n_z²)
-  // (the form without cancellation as κ → 0; n_x has the sign of κ there).
-  const double h0 = n.dot(arc.B0 - o), h = std::max(h0, n.dot(arc.B2 - o));
-  if (!(n.dot(arc.t0) > 0 && n.dot(arc.t1) < 0) || arc.kappa == 0) return h;
-  const double nx = n.dot(arc.f0.linear().col(0)), nz = n.dot(arc.t0);
-  return std::max(h, h0 + nz * nz / (std::abs(arc.kappa) * (std::hypot(nx, nz) + std::abs(nx))));
-}
 
 double subarc_sigma_of_lambda(const SubArc& arc, double lambda) {
   // λ = ½(1 + tan(x)/tan(y)) with x = κ(2σ − ℓ)/4, y = κℓ/4 (subarc_triangle.cpp), solved for σ

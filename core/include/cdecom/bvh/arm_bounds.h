@@ -54,6 +54,12 @@ PieceShape piece_shape(double kappa, double len, int pieces);  // pieces clamped
 void piece_shape(double kappa, double len, int pieces, PieceShape& out);  // the same, in place
 void subarc_piece_capsules(const SubArc& arc, const PieceShape& shape, Capsule* out);
 
+// The support of the sub-arc's backbone in direction n relative to o: max over its points x of
+// n·(x − o) (bend ≤ π/2; exact for the circular arc up to rounding, without trigonometry): an end,
+// or the stationary point where n·t turns from rising to falling. For |n| = 1, a half-space bound:
+// every point of the backbone is within that of o along n.
+double subarc_support(const SubArc& arc, const Vec3& n, const Vec3& o);
+
 // Exact AABB of the backbone of a section with start frame F (extremes at the ends and where a
 // tangent component vanishes, §4.5). Inflating by w gives the exact AABB of the round solid and
 // a conservative one of the flat solid.

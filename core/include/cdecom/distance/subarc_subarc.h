@@ -25,10 +25,6 @@ SubArcSubArcResult distance_subarc_subarc(const SubArc& a, const SubArc& b);
 // exposed for tests.
 void subarc_circle_critical_poly(const SubArc& a, const SubArc& b, double coeff[13], double magnitude[13]);
 
-// max over the sub-arc's points x of n·(x − o): its support in direction n, relative to o (exact
-// for the circular arc up to rounding); exposed for tests.
-double subarc_support(const SubArc& arc, const Vec3& n, const Vec3& o);
-
 // Arc length along `arc` of its Bézier parameter λ (inverse of the stereographic map, §1).
 double subarc_sigma_of_lambda(const SubArc& arc, double lambda);
 
