@@ -150,7 +150,7 @@ def plot_breakdown(rows, plots):
     plt.close(fig)
 
 
-def make(build, results_dir, raw, names=None, profile_name=None, profile=None, missing=()):
+def make(build, results_dir, raw, names=None, profile_name=None, profile=None, missing=(), origins=None):
     rows = read_runs(raw, names)
     if not rows:
         sys.exit("make_planning_tables: no runs under %s" % raw)
@@ -165,6 +165,8 @@ def make(build, results_dir, raw, names=None, profile_name=None, profile=None, m
                             "OMPL's longestValidSegmentFraction (of the state space's extent)"}
     # A partial run (tasks still missing) says so in its sidecar and caption, never silently.
     extra["tasks_done"], extra["tasks_missing"] = len(names) if names else None, list(missing)
+    if origins:
+        extra["task_origins"] = origins
     if profile_name:
         extra["profile"] = profile_name
         extra["profile_settings"] = profile

@@ -127,9 +127,26 @@ def run_task(build, raw, task):
         cmd.append("--self-collision")
     load = results.load_average()
     subprocess.run(cmd, check=True)
-    results.write_atomically(side, json.dumps(dict(params=p, load_average_before=load,
+    # What produced the task (a run resumed across sessions may mix revisions; the tables list them).
+    rev, dirty = results.source_state()
+    results.write_atomically(side, json.dumps(dict(params=p, git_revision=rev, git_dirty=dirty,
+                                                   bench_planning_sha256=results.sha256(cmd[0])[:16],
+                                                   load_average_before=load,
                                                    load_average_after=results.load_average()), indent=1) + "\n")
     return True
+
+
+def task_origins(raw, names):
+    """{revision (binary): task count} over the tasks' sidecars; tasks run before sidecars recorded
+    them count as 'unrecorded'."""
+    out = {}
+    for n in names:
+        with open(task_files(raw, n)[2]) as f:
+            side = json.load(f)
+        key = "%s (bench_planning %s)" % (side.get("git_revision", "unrecorded"),
+                                          side.get("bench_planning_sha256", "unrecorded"))
+        out[key] = out.get(key, 0) + 1
+    return out
 
 
 def write_database(raw, names):
@@ -185,7 +202,8 @@ def main():
         sys.exit(1)
     write_database(raw, done)
     import make_planning_tables
-    make_planning_tables.make(args.build, args.results, raw, done, args.profile, profile, missing=missing)
+    make_planning_tables.make(args.build, args.results, raw, done, args.profile, profile, missing=missing,
+                              origins=task_origins(raw, done))
 
 
 if __name__ == "__main__":

@@ -156,4 +156,14 @@ import json, sys
 names = [m["name"] for m in json.load(open(sys.argv[1]))["methods"]]
 sys.exit(0 if names == sys.argv[2].split(",") else 1)
 PY
+# One array alone (--no-bench etc.): merged, and the earlier merge's record of the others is kept.
+"$src/scripts/slurm/submit" --profile smoke --build "$build" --results "$out" --no-report \
+  --no-bench --no-validation --no-motion >/dev/null
+state=$(wait_job "$(job merge)")
+[ "$state" = COMPLETED ] || fail "merge of the planning array alone ended $state"
+$py - "$out/slurm/smoke/run.meta.json" <<'PY' || fail "run.meta.json lost the earlier arrays' times"
+import json, sys
+arrays = json.load(open(sys.argv[1]))["arrays"]
+sys.exit(0 if all(arrays.get(k) and arrays[k]["tasks"] > 0 for k in ("bench", "validation", "planning", "motion")) else 1)
+PY
 echo "slurm_smoke: rerun ok" >&2
