@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "cdecom/bvh/arm_bounds.h"
 #include "cdecom/bvh/object_bvh.h"
@@ -137,21 +138,27 @@ TEST(ArmBounds, TubeBoxIsTightAndSpheresEnclosePieces) {
   }
 }
 
+// The sub-arcs of a one-section arm across the bend range: straight, tiny (1e-9), quarter-turn
+// and moderate bends, every 7th case far off (50 m: absolute slacks must hold there too).
+std::vector<SubArc> bend_range_subarcs(std::mt19937_64& rng, int c) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const double half_pi = 2 * std::atan(1.0);
+  Arm arm;
+  arm.base.translation() = (c % 7 == 0 ? 50.0 : 1.0) * random_unit(rng);
+  const double len = 0.01 + 0.6 * u(rng), pick = u(rng);
+  const double kappa = pick < 0.1 ? 0.0 : pick < 0.2 ? (u(rng) - 0.5) * 1e-9
+                                    : pick < 0.3 ? half_pi / len : (2 * u(rng) - 1) * half_pi / len;
+  arm.sections = {{kappa, len, 2 * half_pi * (2 * u(rng) - 1), 0.03}};
+  return make_subarcs(arm, forward_kinematics(arm));
+}
+
 TEST(ArmBounds, SubArcCapsuleHoldsTheArcWithTheTrigonometricSagitta) {
   // subarc_capsule's radius (from the control points, no trigonometry) holds every sampled point of
   // the sub-arc and equals the sagitta (1 − cos(θℓ/2))/|κ| of the one-piece capsule up to the slacks,
   // for straight, tiny, moderate and quarter-turn bends (a far-off arm: the slack is absolute).
   std::mt19937_64 rng(47);
-  std::uniform_real_distribution<double> u(0, 1);
-  const double half_pi = 2 * std::atan(1.0);
   for (int c = 0; c < cases(3000); ++c) {
-    Arm arm;
-    arm.base.translation() = (c % 7 == 0 ? 50.0 : 1.0) * random_unit(rng);
-    const double len = 0.01 + 0.6 * u(rng), pick = u(rng);
-    const double kappa = pick < 0.1 ? 0.0 : pick < 0.2 ? (u(rng) - 0.5) * 1e-9
-                                      : pick < 0.3 ? half_pi / len : (2 * u(rng) - 1) * half_pi / len;
-    arm.sections = {{kappa, len, 2 * half_pi * (2 * u(rng) - 1), 0.03}};
-    for (const SubArc& a : make_subarcs(arm, forward_kinematics(arm))) {
+    for (const SubArc& a : bend_range_subarcs(rng, c)) {
       const Capsule cap = subarc_capsule(a);
       Capsule one;
       subarc_piece_capsules(a, 1, &one);
@@ -189,17 +196,9 @@ TEST(ArmBounds, SupportOfAQuarterCircleAnalytic) {
 // sampling by more than its resolution; the interior maximum is reached in many of them.
 TEST(ArmBounds, SupportAgainstDenseSampling) {
   std::mt19937_64 rng(20261222);
-  std::uniform_real_distribution<double> u(0, 1);
-  const double half_pi = 2 * std::atan(1.0);
   int interior = 0, arcs = 0;
   for (int c = 0; c < cases(1500); ++c) {
-    Arm arm;
-    arm.base.translation() = (c % 7 == 0 ? 50.0 : 1.0) * random_unit(rng);
-    const double len = 0.01 + 0.6 * u(rng), pick = u(rng);
-    const double kappa = pick < 0.1 ? 0.0 : pick < 0.2 ? (u(rng) - 0.5) * 1e-9
-                                      : pick < 0.3 ? half_pi / len : (2 * u(rng) - 1) * half_pi / len;
-    arm.sections = {{kappa, len, 2 * half_pi * (2 * u(rng) - 1), 0.03}};
-    for (const SubArc& a : make_subarcs(arm, forward_kinematics(arm))) {
+    for (const SubArc& a : bend_range_subarcs(rng, c)) {
       const Vec3 n = random_unit(rng), o = a.B0 + 0.5 * random_unit(rng);
       const double s = subarc_support(a, n, o);
       const int samples = 2000;
