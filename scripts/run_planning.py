@@ -41,7 +41,7 @@ PROFILES = {
                             "fcl-octree:10:16@ompl-discrete:0.01", "fcl-mesh:200:refit@ompl-discrete:0.01"],
                     self_collision=True),
     # The paper's size: the first two problems of every stored set (14), 50 runs per combination, 1 s
-    # each: at most 14 x 7 x 5 x 50 s, about 7 h (planners that stop at a solution take less).
+    # each: 126 tasks of at most 5 x 50 s plus certification; 209 s a task on average here, about 7.3 h.
     "full": dict(problems=2, planners=PLANNERS, time=1.0, runs=50,
                  combos=["exact@certified", "exact@ompl-discrete:0.01", "exact@ompl-discrete:0.05",
                          "fcl-capsules:8@ompl-discrete:0.01", "fcl-capsules:16@ompl-discrete:0.01",
