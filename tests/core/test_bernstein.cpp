@@ -267,3 +267,42 @@ TEST(Bernstein, PruneDropsOnlyTheSkippedIntervals) {
   ASSERT_EQ(static_cast<std::size_t>(out.count), all.size());
   for (int k = 0; k < out.count; ++k) EXPECT_EQ(out.root[k], all[static_cast<std::size_t>(k)]);
 }
+
+// One error bound for all coefficients (the arc–arc kernel's first pass): where no sign is
+// ambiguous it gives exactly bernstein_roots' roots with magnitudes at that bound, pruned or not;
+// where one is (a double root, a coefficient at noise level) it declines, so the caller can redo
+// it with per-coefficient magnitudes.
+TEST(Bernstein, UniformBoundMatchesOrDeclines) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0.01, 0.99), scale(-3, 3);
+  const double kU = 0x1p-53;
+  int matched = 0;
+  for (int it = 0; it < 2000; ++it) {
+    std::vector<double> roots(12);
+    for (double& x : roots) x = it % 2 ? u(rng) : 1 + u(rng);  // half of them: no root in [0, 1]
+    const std::vector<double> c = from_roots(roots, scale(rng));
+    double cmax = 0;
+    for (double x : c) cmax = std::max(cmax, std::abs(x));
+    const double error = 64 * kU * cmax;
+    const std::vector<double> mag(13, error / (32 * kU));
+    BernsteinRoots fast;
+    if (!bernstein_roots_unambiguous(c.data(), error, fast)) continue;  // clustered roots: declined
+    ++matched;
+    const std::vector<double> ref = roots_of(c, &mag);
+    ASSERT_EQ(static_cast<std::size_t>(fast.count), ref.size()) << it;
+    for (int k = 0; k < fast.count; ++k) EXPECT_EQ(fast.root[k], ref[static_cast<std::size_t>(k)]) << it;
+  }
+  EXPECT_GT(matched, 1000);
+  // A double root at 0.4: its coefficients' signs there are ambiguous at any bound above the noise.
+  const std::vector<double> twice = from_roots({0.4, 0.4, 0.1, 0.8, 1.5, 1.7, 2, 3, -1, -2, 4, 5});
+  BernsteinRoots out;
+  EXPECT_FALSE(bernstein_roots_unambiguous(twice.data(), 64 * kU, out));
+  // The identically-zero polynomial is ambiguous everywhere; a prune that skips everything leaves
+  // nothing to decide.
+  const std::vector<double> zero(13, 0.0);
+  EXPECT_FALSE(bernstein_roots_unambiguous(zero.data(), 0, out));
+  BernsteinPrune all;
+  all.skip = [](void*, double, double) { return true; };
+  EXPECT_TRUE(bernstein_roots_unambiguous(zero.data(), 0, out, &all));
+  EXPECT_EQ(out.count, 0);
+}

@@ -20,11 +20,11 @@ constexpr int kMaxAmbiguousDepth = 40;
 // Candidates closer than this are duplicates (shared interval ends).
 constexpr double kMergeTol = 0x1p-50;
 
-// Coefficients of one sub-interval, with their error magnitudes carried through subdivision.
-template <int D>
+// Coefficients of one sub-interval (v[0]) and, for K = 2, their error magnitudes (v[1]), both
+// carried through subdivision.
+template <int D, int K = 2>
 struct Poly {
-  double c[D + 1];
-  double m[D + 1];
+  double v[K][D + 1];
   double extra = 0;  // rounding accumulated by the subdivisions themselves (absolute)
 };
 
@@ -37,65 +37,93 @@ void emit(BernsteinRoots& out, double x) {
   out.root[out.count++] = x;
 }
 
-// Value and derivative at t by de Casteljau: the last two values of the scheme are the two
-// degree-(D−1) halves, whose difference times D is p'(t).
+// Value at t by de Casteljau.
 template <int D>
-inline double eval_with_derivative(const double* coeff, double t, double& derivative) {
+inline double eval(const double* coeff, double t) {
   double c[D + 1];
   for (int k = 0; k <= D; ++k) c[k] = coeff[k];
   const double s = 1 - t;
-  for (int r = 1; r < D; ++r)
+  for (int r = 1; r <= D; ++r)
     for (int k = 0; k <= D - r; ++k) c[k] = s * c[k] + t * c[k + 1];
-  derivative = D * (c[1] - c[0]);
-  return s * c[0] + t * c[1];
+  return c[0];
 }
 
+// C(D, k), k = 0..D, at compile time.
 template <int D>
-inline double eval(const double* coeff, double t) {
-  double unused;
-  return eval_with_derivative<D>(coeff, t, unused);
-}
+struct Binomials {
+  double c[D + 1] = {};
+  constexpr Binomials() {
+    c[0] = 1;
+    for (int k = 1; k <= D; ++k) c[k] = c[k - 1] * (D - k + 1) / k;
+  }
+};
 
-// Split p on [0,1] at 1/2 into left and right halves (de Casteljau).
+// One polynomial's Newton steps in O(D) (de Casteljau costs O(D²)): p(t) = (1−t)^D·q(t/(1−t)) with
+// q(s) = Σ C(D,k)·c_k·s^k, by Horner for t ≤ ½, and the mirror image (reversed coefficients) for
+// t > ½, so that s ≤ 1. Its rounding, relative to Σ|c_k|·B_k(t), is that of de Casteljau's up to
+// a small factor: the terms of q are those of the Bernstein sum divided by (1−t)^D.
 template <int D>
-void split(const Poly<D>& p, Poly<D>& left, Poly<D>& right) {
+struct NewtonSteps {
+  double fwd[D + 1], rev[D + 1];  // C(D,k)·c_k and C(D,k)·c_{D−k}
+  explicit NewtonSteps(const double* c) {
+    static constexpr Binomials<D> kC;
+    for (int k = 0; k <= D; ++k) fwd[k] = kC.c[k] * c[k], rev[k] = kC.c[k] * c[D - k];
+  }
+  // The sign of p(t) (as a value of that sign, 0 when p(t) rounds to 0) and the step p(t)/p'(t).
+  double at(double t, double& step) const {
+    const bool left = t <= 0.5;
+    const double* d = left ? fwd : rev;
+    const double u = left ? t : 1 - t, v = 1 - u, s = u / v;  // u: distance to the nearer end
+    double q = d[D], dq = 0;
+    for (int k = D - 1; k >= 0; --k) dq = dq * s + q, q = q * s + d[k];
+    // p/p' from p = v^D·q(s), s = u/v: dp/du = v^(D−2)·(q' − D·v·q), and p' = ±dp/du.
+    const double ratio = v * v * q / (dq - D * v * q);
+    step = left ? ratio : -ratio;
+    return q;
+  }
+};
+
+// Split p on [0,1] at 1/2 into left and right halves (de Casteljau), each of its K arrays alike.
+template <int D, int K>
+void split(const Poly<D, K>& p, Poly<D, K>& left, Poly<D, K>& right) {
   // Each averaging pass errs by ≤ u·|value|; errors already present are only averaged.
-  double c[D + 1], m[D + 1], cmax = 0;
-  for (int k = 0; k <= D; ++k) c[k] = p.c[k], m[k] = p.m[k], cmax = std::max(cmax, std::abs(c[k]));
+  double cmax = 0;
+  for (int k = 0; k <= D; ++k) cmax = std::max(cmax, std::abs(p.v[0][k]));
   left.extra = right.extra = p.extra + D * kUnitRoundoff * cmax;
-  left.c[0] = c[0], left.m[0] = m[0];
-  right.c[D] = c[D], right.m[D] = m[D];
-  for (int r = 1; r <= D; ++r) {
-    for (int k = 0; k <= D - r; ++k) {
-      c[k] = 0.5 * (c[k] + c[k + 1]);
-      m[k] = 0.5 * (m[k] + m[k + 1]);
+  for (int a = 0; a < K; ++a) {
+    double c[D + 1];
+    for (int k = 0; k <= D; ++k) c[k] = p.v[a][k];
+    left.v[a][0] = c[0];
+    right.v[a][D] = c[D];
+    for (int r = 1; r <= D; ++r) {
+      for (int k = 0; k <= D - r; ++k) c[k] = 0.5 * (c[k] + c[k + 1]);
+      left.v[a][r] = c[0];
+      right.v[a][D - r] = c[D - r];
     }
-    left.c[r] = c[0], left.m[r] = m[0];
-    right.c[D - r] = c[D - r], right.m[D - r] = m[D - r];
   }
 }
 
 // Exactly one simple root between f(0) = c_0 and f(1) = c_D of opposite signs: Newton's method
-// kept inside the bracket (design note §4.2 names bisection or Illinois; Newton with the derivative
-// de Casteljau gives for free converges quadratically, and the bracket still ends ≤ 2^-50 wide).
+// kept inside the bracket (design note §4.2 names bisection or Illinois; Newton, its steps in O(D)
+// by NewtonSteps, converges quadratically, and the bracket still ends ≤ 2^-50 wide).
 // A step that would leave the bracket, or would not halve the step before it, bisects instead.
 template <int D>
-double refine(const Poly<D>& p, double a, double b) {
-  double lo = 0, hi = 1, flo = p.c[0];
+double refine(const double* c, double a, double b) {
+  const NewtonSteps<D> newton(c);
+  double lo = 0, hi = 1, flo = c[0];
   const double tol = kRootTol / (b - a);  // in the local parameter
-  double x = p.c[0] / (p.c[0] - p.c[D]);  // regula falsi from the ends
+  double x = c[0] / (c[0] - c[D]);  // regula falsi from the ends
   if (!(x > lo && x < hi)) x = 0.5;
   double last_step = 1;
   for (int it = 0; it < 200; ++it) {
-    double df;
-    const double fx = eval_with_derivative<D>(p.c, x, df);
+    double step;
+    const double fx = newton.at(x, step);
     if (fx == 0) return a + x * (b - a);
     if ((fx < 0) == (flo < 0))
       lo = x, flo = fx;
     else
       hi = x;
     if (!(hi - lo > tol)) break;
-    double step = fx / df;
     // Newton converges from one side and leaves the bracket's far end behind: once the step is
     // below the tolerance, aim a little past the root so the next value brackets it from there.
     if (std::abs(step) < tol) step += std::copysign(0.5 * tol, step);
@@ -111,12 +139,12 @@ double refine(const Poly<D>& p, double a, double b) {
 }
 
 template <int D>
-void isolate(const Poly<D>& p, double a, double b, int depth, BernsteinRoots& out, const BernsteinPrune* prune) {
+void isolate(const Poly<D, 2>& p, double a, double b, int depth, BernsteinRoots& out, const BernsteinPrune* prune) {
   if (prune && prune->skip(prune->ctx, a, b)) return;
   bool amb[D + 1];
   int n_amb = 0;
   for (int k = 0; k <= D; ++k) {
-    amb[k] = std::abs(p.c[k]) <= kAmbiguity * p.m[k] + p.extra;
+    amb[k] = std::abs(p.v[0][k]) <= kAmbiguity * p.v[1][k] + p.extra;
     n_amb += amb[k];
   }
   if (n_amb == D + 1) {  // indistinguishable from zero on the whole interval (§4.2)
@@ -134,7 +162,7 @@ void isolate(const Poly<D>& p, double a, double b, int depth, BernsteinRoots& ou
   int variations = 0, last = 0;
   for (int k = 0; k <= D; ++k) {
     if (amb[k]) continue;
-    const int s = p.c[k] > 0 ? 1 : -1;
+    const int s = p.v[0][k] > 0 ? 1 : -1;
     if (last != 0 && s != last) ++variations;
     last = s;
   }
@@ -143,7 +171,7 @@ void isolate(const Poly<D>& p, double a, double b, int depth, BernsteinRoots& ou
     return;
   }
   if (n_amb == 0 && variations == 1) {  // exactly one root, bracketed by c_0 and c_D
-    emit(out, refine<D>(p, a, b));
+    emit(out, refine<D>(p.v[0], a, b));
     return;
   }
   const double mid = 0.5 * (a + b);
@@ -154,20 +182,54 @@ void isolate(const Poly<D>& p, double a, double b, int depth, BernsteinRoots& ou
   } else if (depth >= kMaxDepth) {
     emit(out, mid);
   } else {
-    Poly<D> left, right;
-    split<D>(p, left, right);
+    Poly<D, 2> left, right;
+    split(p, left, right);
     isolate<D>(left, a, mid, depth + 1, out, prune);
     isolate<D>(right, mid, b, depth + 1, out, prune);
   }
   if (amb[D] || stop_ambiguous) emit(out, b);
 }
 
+// isolate() for a polynomial with one error bound for every coefficient, as long as no sign is
+// ambiguous: then the magnitudes need no carrying, and the subdivision, the candidates and the
+// calls to prune are those isolate() makes with any per-coefficient bounds below `error` (it would
+// find no ambiguity either; it also asks prune where the signs show no root, which changes nothing).
+// False at the first ambiguous interval that prune does not skip.
+template <int D>
+bool isolate_unambiguous(const Poly<D, 1>& p, double error, double a, double b, int depth, BernsteinRoots& out,
+                         const BernsteinPrune* prune) {
+  const double* c = p.v[0];
+  const double tol = error + p.extra;
+  bool ambiguous = false;
+  int variations = 0;
+  for (int k = 0; k <= D; ++k) {
+    ambiguous |= std::abs(c[k]) <= tol;
+    variations += k > 0 && (c[k] > 0) != (c[k - 1] > 0);
+  }
+  if (!ambiguous && variations == 0) return true;
+  if (prune && prune->skip(prune->ctx, a, b)) return true;
+  if (ambiguous) return false;
+  if (variations == 1) {
+    emit(out, refine<D>(c, a, b));
+    return true;
+  }
+  const double mid = 0.5 * (a + b);
+  if (depth >= kMaxDepth) {
+    emit(out, mid);
+    return true;
+  }
+  Poly<D, 1> left, right;
+  split(p, left, right);
+  return isolate_unambiguous<D>(left, error, a, mid, depth + 1, out, prune) &&
+         isolate_unambiguous<D>(right, error, mid, b, depth + 1, out, prune);
+}
+
 template <int D>
 void roots_of_degree(const double* coeff, const double* magnitude, BernsteinRoots& out, const BernsteinPrune* prune) {
-  Poly<D> p;
+  Poly<D, 2> p;
   for (int k = 0; k <= D; ++k) {
-    p.c[k] = coeff[k];
-    p.m[k] = magnitude ? magnitude[k] : std::abs(coeff[k]);
+    p.v[0][k] = coeff[k];
+    p.v[1][k] = magnitude ? magnitude[k] : std::abs(coeff[k]);
   }
   isolate<D>(p, 0.0, 1.0, 0, out, prune && prune->skip ? prune : nullptr);
 }
@@ -217,6 +279,14 @@ void bernstein_roots(const double* coeff, const double* magnitude, int degree, B
       break;
     }
   }
+}
+
+bool bernstein_roots_unambiguous(const double* coeff, double error, BernsteinRoots& out, const BernsteinPrune* prune) {
+  out.count = 0;
+  out.truncated = false;
+  Poly<12, 1> p;
+  for (int k = 0; k <= 12; ++k) p.v[0][k] = coeff[k];
+  return isolate_unambiguous<12>(p, error, 0.0, 1.0, 0, out, prune && prune->skip ? prune : nullptr) && !out.truncated;
 }
 
 }  // namespace cdecom

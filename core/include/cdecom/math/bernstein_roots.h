@@ -33,6 +33,14 @@ struct BernsteinPrune {
 void bernstein_roots(const double* coeff, const double* magnitude, int degree, BernsteinRoots& out,
                      const BernsteinPrune* prune = nullptr);
 
+// The same for degree 12 with one absolute error bound for every coefficient (`error`, its
+// ambiguity threshold, in place of 32u·magnitude), while no sign is ambiguous: cheaper, since the
+// subdivision carries no magnitudes. When it returns true, `out` is what bernstein_roots gives for
+// any magnitudes with 32u·magnitude[k] ≤ error; false (out unspecified) at the first ambiguous
+// interval not pruned, or on truncation: the caller then calls bernstein_roots with its magnitudes.
+bool bernstein_roots_unambiguous(const double* coeff, double error, BernsteinRoots& out,
+                                 const BernsteinPrune* prune = nullptr);
+
 // Value at t of the Bernstein polynomial coeff[0..degree] (de Casteljau).
 double bernstein_eval(const double* coeff, int degree, double t);
 
