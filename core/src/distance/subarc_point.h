@@ -5,6 +5,7 @@
 // circle, centre-free (design note §2).
 #include <cmath>
 
+#include "cdecom/kinematics/stable_functions.h"
 #include "cdecom/kinematics/subarc.h"
 
 namespace cdecom::detail {
@@ -31,6 +32,51 @@ inline ArcLocal arc_local(const Vec3& p, const SubArc& arc) {
 inline double radial_offset(const ArcLocal& q, double kappa) {
   const double g = 1 + kappa * q.a, kc = kappa * q.c;
   return (2 * q.a + kappa * (q.a * q.a + q.c * q.c)) / (1 + std::sqrt(g * g + kc * kc));
+}
+
+// The point of the sub-arc nearest to p and its distance (§2), without trigonometry: the nearest
+// point of the full circle is p's radial projection, in the start frame
+// (−κc²/(h(g + h)), 0, c/h) with g = 1 + κa, h = √(g² + (κc)²) (the centre-free form of
+// centre + (p − centre)/(κ|p − centre|)). It is the sub-arc's nearest point when it lies between the
+// end planes (c > 0 and (p − B2)·t1 < 0: the planes through the axis and each end), otherwise an
+// end is; an end is always a candidate (§2 step 3). `interior` says which won; σ there is
+// sigma_on_circle(q), left to the callers that need it (the sub-arc–sub-arc kernel needs it for
+// its closest pair only, not for every candidate).
+struct NearestOnSubArc {
+  double distance;
+  Vec3 on_arc;
+  bool interior;
+  double end_sigma;  // 0 or ℓ when !interior
+  ArcLocal q;        // p in the start frame
+};
+inline NearestOnSubArc nearest_on_subarc(const Vec3& p, const SubArc& arc) {
+  NearestOnSubArc r;
+  const double d0 = (p - arc.B0).norm(), d2 = (p - arc.B2).norm();
+  r.interior = false;
+  if (d0 <= d2)
+    r.distance = d0, r.end_sigma = 0, r.on_arc = arc.B0;
+  else
+    r.distance = d2, r.end_sigma = arc.len, r.on_arc = arc.B2;
+  r.q = arc_local(p, arc);
+  const double a = r.q.a, b = r.q.b, c = r.q.c, k = arc.kappa;
+  const double g = 1 + k * a;
+  // g ≤ 0: p is on the axis or behind it, ≥ 90° from the start: only the ends can be nearest.
+  if (!(g > 0 && c > 0 && (p - arc.B2).dot(arc.t1) < 0)) return r;
+  const double drho = radial_offset(r.q, k);  // cancellation removed (§2 step 2)
+  const double d_int = std::sqrt(drho * drho + b * b);
+  if (d_int < r.distance) {
+    const double kc = k * c, h = std::sqrt(g * g + kc * kc);
+    r.distance = d_int;
+    r.interior = true;
+    r.on_arc = arc.B0 + (-kc * c / (h * (g + h))) * arc.f0.linear().col(0) + (c / h) * arc.f0.linear().col(2);
+  }
+  return r;
+}
+
+// σ* = atan2(κc, g)/κ of a point q (start frame) without the division by κ (§2 step 1), in [0, ℓ].
+inline double sigma_on_circle(const ArcLocal& q, const SubArc& arc) {
+  const double g = 1 + arc.kappa * q.a;
+  return std::fmin(std::fmax((q.c / g) * atanc(arc.kappa * q.c / g), 0.0), arc.len);
 }
 
 }  // namespace cdecom::detail
