@@ -22,6 +22,7 @@
 #include "cdecom/bvh/arm_bounds.h"
 #include "cdecom/kinematics/stable_functions.h"
 #include "cdecom/math/bernstein_roots.h"
+#include "cdecom/math/binomials.h"
 #include "subarc_point.h"
 
 namespace cdecom {
@@ -32,17 +33,6 @@ using detail::norm1;
 
 constexpr double kU = 0x1p-53;
 
-// Binomial coefficients C(n, k), n ≤ 12, as a table (the products below are the hot loop).
-struct Binomials {
-  double c[13][13] = {};
-  constexpr Binomials() {
-    for (int n = 0; n <= 12; ++n) {
-      c[n][0] = 1;
-      for (int k = 1; k <= n; ++k) c[n][k] = c[n][k - 1] * (n - k + 1) / k;
-    }
-  }
-};
-constexpr Binomials kBinom;
 
 // A Bernstein polynomial of degree N ≤ 12 with a running bound on the absolute rounding error of
 // its coefficients (first-order forward analysis): per coefficient (Uniform = false), or one bound
@@ -66,7 +56,7 @@ struct ProductFactors {
   double f[N + 1][M + 1] = {};
   constexpr ProductFactors() {
     for (int i = 0; i <= N; ++i)
-      for (int j = 0; j <= M; ++j) f[i][j] = kBinom.c[N][i] * kBinom.c[M][j] / kBinom.c[N + M][i + j];
+      for (int j = 0; j <= M; ++j) f[i][j] = kBinomial.c[N][i] * kBinomial.c[M][j] / kBinomial.c[N + M][i + j];
   }
 };
 

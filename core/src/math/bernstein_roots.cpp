@@ -1,6 +1,7 @@
 // Bernstein root isolation on [0, 1] (design note §4.2): Descartes' rule for Bernstein form,
 // de Casteljau subdivision to depth 50, safeguarded Newton refinement to |Δλ| ≤ 2^-50.
 #include "cdecom/math/bernstein_roots.h"
+#include "cdecom/math/binomials.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,27 +38,6 @@ void emit(BernsteinRoots& out, double x) {
   out.root[out.count++] = x;
 }
 
-// Value at t by de Casteljau.
-template <int D>
-inline double eval(const double* coeff, double t) {
-  double c[D + 1];
-  for (int k = 0; k <= D; ++k) c[k] = coeff[k];
-  const double s = 1 - t;
-  for (int r = 1; r <= D; ++r)
-    for (int k = 0; k <= D - r; ++k) c[k] = s * c[k] + t * c[k + 1];
-  return c[0];
-}
-
-// C(D, k), k = 0..D, at compile time.
-template <int D>
-struct Binomials {
-  double c[D + 1] = {};
-  constexpr Binomials() {
-    c[0] = 1;
-    for (int k = 1; k <= D; ++k) c[k] = c[k - 1] * (D - k + 1) / k;
-  }
-};
-
 // One polynomial's Newton steps in O(D) (de Casteljau costs O(D²)): p(t) = (1−t)^D·q(t/(1−t)) with
 // q(s) = Σ C(D,k)·c_k·s^k, by Horner for t ≤ ½, and the mirror image (reversed coefficients) for
 // t > ½, so that s ≤ 1. Its rounding, relative to Σ|c_k|·B_k(t), is that of de Casteljau's up to
@@ -66,8 +46,8 @@ template <int D>
 struct NewtonSteps {
   double fwd[D + 1], rev[D + 1];  // C(D,k)·c_k and C(D,k)·c_{D−k}
   explicit NewtonSteps(const double* c) {
-    static constexpr Binomials<D> kC;
-    for (int k = 0; k <= D; ++k) fwd[k] = kC.c[k] * c[k], rev[k] = kC.c[k] * c[D - k];
+    const double* C = kBinomial.c[D];
+    for (int k = 0; k <= D; ++k) fwd[k] = C[k] * c[k], rev[k] = C[k] * c[D - k];
   }
   // The sign of p(t) (as a value of that sign, 0 when p(t) rounds to 0) and the step p(t)/p'(t).
   double at(double t, double& step) const {
@@ -237,21 +217,11 @@ void roots_of_degree(const double* coeff, const double* magnitude, BernsteinRoot
 }  // namespace
 
 double bernstein_eval(const double* coeff, int degree, double t) {
-  switch (degree) {
-    case 0: return coeff[0];
-    case 1: return eval<1>(coeff, t);
-    case 2: return eval<2>(coeff, t);
-    case 3: return eval<3>(coeff, t);
-    case 4: return eval<4>(coeff, t);
-    case 12: return eval<12>(coeff, t);
-    default: {  // 5..11: de Casteljau on a copy
-      double c[kBernsteinMaxDegree + 1];
-      for (int k = 0; k <= degree; ++k) c[k] = coeff[k];
-      for (int r = 1; r <= degree; ++r)
-        for (int k = 0; k <= degree - r; ++k) c[k] = (1 - t) * c[k] + t * c[k + 1];
-      return c[0];
-    }
-  }
+  double c[kBernsteinMaxDegree + 1];  // de Casteljau on a copy
+  for (int k = 0; k <= degree; ++k) c[k] = coeff[k];
+  for (int r = 1; r <= degree; ++r)
+    for (int k = 0; k <= degree - r; ++k) c[k] = (1 - t) * c[k] + t * c[k + 1];
+  return c[0];
 }
 
 void bernstein_roots(const double* coeff, const double* magnitude, int degree, BernsteinRoots& out,
