@@ -8,6 +8,7 @@
 // profiles, resumes, and makes the tables. Both files are written atomically. Exit 2 on bad input.
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerStatus.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/Console.h>
@@ -93,11 +94,19 @@ const std::vector<Extra> kExtra = {
 };
 // OMPL's own properties we copy into the CSV.
 const std::vector<Extra> kOmpl = {
+    {"status ENUM", "status"},  // written as OMPL's name for it ("Exact solution", "Invalid goal state", ...)
     {"time REAL", "time"},
     {"solution length REAL", "length"},
     {"graph states INTEGER", "states"},
     {"graph motions INTEGER", "motions"},
 };
+
+// OMPL's text for a logged status (an enum value), for the CSV.
+std::string status_name(const std::string& logged) {
+  const int v = std::atoi(logged.c_str());
+  if (v < 0 || v >= ompl::base::PlannerStatus::TYPE_COUNT) return logged;
+  return ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(v)).asString();
+}
 
 std::string fmt(double v) {
   char buf[64];
@@ -114,10 +123,15 @@ std::string fmt(double v) {
 // CompleteExperiment, so saveResultsToFile writes OMPL's log format for ompl_benchmark_statistics.
 // Differences: no progress properties, no memory limit (planners run in this thread), and the
 // setup information is a short description instead of the sampled estimates.
+// A problem whose start or goal the method rejects (planning_context.h: free by the exact
+// reference, inside a conservative model) is recorded as runs the planners did not solve, with
+// OMPL's status INVALID_START or INVALID_GOAL and no time, without running them: what they would
+// return at once (or after timing out, for planners that never test the goal's validity).
 class CheckedBenchmark : public ot::Benchmark {
  public:
-  CheckedBenchmark(ompl::geometric::SimpleSetup& setup, const std::string& name, std::string info)
-      : ot::Benchmark(setup, name), info_(std::move(info)) {}
+  CheckedBenchmark(ompl::geometric::SimpleSetup& setup, const std::string& name, std::string info,
+                   ompl::base::PlannerStatus::StatusType rejected)
+      : ot::Benchmark(setup, name), info_(std::move(info)), rejected_(rejected) {}
 
   void benchmark(const Request& req) override {
     namespace ob = ompl::base;
@@ -134,9 +148,17 @@ class CheckedBenchmark : public ot::Benchmark {
     for (const ob::PlannerPtr& planner : planners_) {
       PlannerExperiment pe;
       pe.name = "geometric_" + planner->getName();
+      planner->params().getParams(pe.common);
+      if (rejected_ != ob::PlannerStatus::UNKNOWN) {
+        for (unsigned j = 0; j < req.runCount; ++j) {
+          pe.runs.push_back(rejected_run());
+          pe.runsProgressData.emplace_back();
+        }
+        exp_.planners.push_back(std::move(pe));
+        continue;
+      }
       gsetup_->setPlanner(planner);
       gsetup_->setup();
-      planner->params().getParams(pe.common);
       for (unsigned j = 0; j < req.runCount; ++j) {
         planner->clear();
         gsetup_->getProblemDefinition()->clearSolutionPaths();
@@ -180,7 +202,19 @@ class CheckedBenchmark : public ot::Benchmark {
   }
 
  private:
+  RunProperties rejected_run() const {
+    RunProperties run;
+    for (const char* key : {"time REAL", "memory REAL", "checking time REAL"}) run[key] = "0";
+    for (const char* key : {"solved BOOLEAN", "exact solution BOOLEAN", "certified correct BOOLEAN"}) run[key] = "0";
+    for (const char* key : {"graph states INTEGER", "graph motions INTEGER", "state checks INTEGER",
+                            "motion checks INTEGER", "collision checks INTEGER"})
+      run[key] = "0";
+    run["status ENUM"] = std::to_string(static_cast<int>(rejected_));
+    return run;
+  }
+
   std::string info_;
+  ompl::base::PlannerStatus::StatusType rejected_;
 };
 
 int run(int argc, char** argv) {
@@ -227,8 +261,15 @@ int run(int argc, char** argv) {
   planning::PlanningChecks checks;
   checks.self_collision = o.count("--self-collision") > 0;
   auto ctx = planning::make_planning_context(scene, o["--method"], o["--motion"], caps, checks);
-  ctx->set_problem(start, goal);
+  const planning::PlanningContext::Endpoints ends = ctx->set_problem(start, goal);
   planning::PlanningContext& c = *ctx;
+  const ompl::base::PlannerStatus::StatusType rejected =
+      ends == planning::PlanningContext::Endpoints::start_rejected  ? ompl::base::PlannerStatus::INVALID_START
+      : ends == planning::PlanningContext::Endpoints::goal_rejected ? ompl::base::PlannerStatus::INVALID_GOAL
+                                                                    : ompl::base::PlannerStatus::UNKNOWN;
+  if (rejected != ompl::base::PlannerStatus::UNKNOWN)
+    std::fprintf(stderr, "bench_planning: %s rejects the %s (free by the exact reference): its runs are unsolved\n",
+                 c.method_spec.c_str(), rejected == ompl::base::PlannerStatus::INVALID_START ? "start" : "goal");
 
   const std::string name = scene.name + " " + problem + " " + c.method_spec + " " + c.motion_spec;
   std::ostringstream info;
@@ -237,7 +278,7 @@ int run(int argc, char** argv) {
        << c.motion_spec << "; caps " << to_string(caps) << "; self_collision " << c.checks.self_collision_column()
        << "; scene " << scene.name << " (" << scene.object.triangles.size() << " triangles, " << scene.objects.size()
        << " objects)\n";
-  CheckedBenchmark bench(*c.setup, name, info.str());
+  CheckedBenchmark bench(*c.setup, name, info.str(), rejected);
   bench.addExperimentParameter("scene", "VARCHAR(255)", scene.name);
   bench.addExperimentParameter("problem", "VARCHAR(255)", problem);
   bench.addExperimentParameter("method", "VARCHAR(255)", c.method_spec);
@@ -295,7 +336,10 @@ int run(int argc, char** argv) {
       csv << scene.name << ',' << problem << ',' << c.method_spec << ',' << c.motion_spec << ',' << to_string(caps)
           << ',' << c.checks.self_collision_column() << ',' << fmt(time_limit) << ',' << seed << ',' << pname << ','
           << r + 1;
-      for (const Extra& e : kOmpl) csv << ',' << (run.count(e.key) ? run.at(e.key) : "");
+      for (const Extra& e : kOmpl) {
+        const std::string v = run.count(e.key) ? run.at(e.key) : "";
+        csv << ',' << (e.column == "status" && !v.empty() ? status_name(v) : v);
+      }
       for (const Extra& e : kExtra) csv << ',' << (run.count(e.key) ? run.at(e.key) : "");
       csv << '\n';
     }

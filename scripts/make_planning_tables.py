@@ -162,7 +162,13 @@ def make(build, results_dir, raw, names=None, profile_name=None, profile=None, m
                             "correct; fails where exact solves: problems where exact@certified with the same planner "
                             "solved a run and this method solved none; time quartiles over solved runs; checking "
                             "share: time in state and motion checks over planning time, all runs; ompl-discrete:R is "
-                            "OMPL's longestValidSegmentFraction (of the state space's extent)"}
+                            "OMPL's longestValidSegmentFraction (of the state space's extent); a problem whose start "
+                            "or goal the method rejects (free by the exact reference, inside the method's conservative "
+                            "model: rejected_endpoints) has all its runs unsolved, with no planning time"}
+    # Runs written before bench_planning had the status column have none (they ran their planners).
+    rejected = sorted({"%s %s %s@%s: %s" % (r["scene"], r["problem"], r["method"], r["motion"], r["status"])
+                       for r in rows if r.get("status") in ("Invalid start", "Invalid goal")})
+    extra["rejected_endpoints"] = rejected
     # A partial run (tasks still missing) says so in its sidecar and caption, never silently.
     extra["tasks_done"], extra["tasks_missing"] = len(names) if names else None, list(missing)
     if origins:

@@ -75,7 +75,13 @@ int plan(int argc, char** argv) {
   planning::PlanningChecks checks;
   checks.self_collision = opts.has("--self-collision");
   auto ctx = planning::make_planning_context(scene, method, motion, caps, checks);
-  ctx->set_problem(start, goal);
+  const planning::PlanningContext::Endpoints ends = ctx->set_problem(start, goal);
+  if (ends != planning::PlanningContext::Endpoints::accepted) {
+    // Free by the exact reference, but this (conservative) method's model collides there: no plan.
+    std::printf("plan: method %s rejects the %s (its model collides there, the exact reference does not): no path\n",
+                method.c_str(), ends == planning::PlanningContext::Endpoints::start_rejected ? "start" : "goal");
+    return 1;
+  }
   ctx->setup->setPlanner(planning::make_planner(planner_name, ctx->setup->getSpaceInformation()));
   ctx->setup->setup();
   ctx->counters->reset();

@@ -89,18 +89,23 @@ std::unique_ptr<PlanningContext> make_planning_context(const Scene& scene, const
   return c;
 }
 
-void PlanningContext::set_problem(const Arm& start, const Arm& goal) {
+PlanningContext::Endpoints PlanningContext::set_problem(const Arm& start, const Arm& goal) {
   require_in_bounds(start, *space, "start");
   require_in_bounds(goal, *space, "goal");
+  // The reference first: a one-state path is certified by one exact collision query.
+  if (!certify_path({start}, caps, exact, checks).correct) throw InputError("start: collides in the scene (exact reference)");
+  if (!certify_path({goal}, caps, exact, checks).correct) throw InputError("goal: collides in the scene (exact reference)");
   ob::ScopedState<> s(space), g(space);
   arm_to_state(start, s.get());
   arm_to_state(goal, g.get());
   setup->setStartAndGoalStates(s, g);
   setup->setup();
   const ob::SpaceInformationPtr& si = setup->getSpaceInformation();
-  if (!si->isValid(s.get())) throw InputError("start: collides in the scene (method " + method_spec + ")");
-  if (!si->isValid(g.get())) throw InputError("goal: collides in the scene (method " + method_spec + ")");
+  const Endpoints ends = !si->isValid(s.get())   ? Endpoints::start_rejected
+                         : !si->isValid(g.get()) ? Endpoints::goal_rejected
+                                                 : Endpoints::accepted;
   counters->reset();
+  return ends;
 }
 
 std::vector<Arm> PlanningContext::path_states(const og::PathGeometric& path) const {

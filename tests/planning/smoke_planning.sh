@@ -43,4 +43,22 @@ status=0
 "$build/bin/bench_planning" --scene "$src/datasets/scenes/thin.json" --problems x --row 1 --method exact \
   --motion certified --planners RRT --time 1 --runs 1 --seed 1 --out-log "$out/x.log" --out-runs "$out/x.csv" 2>/dev/null || status=$?
 [ "$status" = 2 ] || fail "an unknown planner gave status $status, not 2"
+# A goal the conservative octree rejects (free by the exact reference) is a result: exit 0, every
+# run unsolved with OMPL's status, and a log that ompl_benchmark_statistics reads.
+"$build/bin/bench_planning" --scene "$src/datasets/scenes/shelf.json" --problems "$src/datasets/problems/shelf.reach-low" \
+  --row 2 --method fcl-octree:10:16 --motion ompl-discrete:0.01 --planners RRTConnect,PRM --time 1 --runs 2 --seed 1 \
+  --self-collision --out-log "$out/rejected.log" --out-runs "$out/rejected.csv" 2>"$out/rejected.err" \
+  || fail "a goal rejected by the method under test: status $?"
+grep -q "rejects the goal" "$out/rejected.err" || fail "the rejection is not reported"
+ompl_benchmark_statistics -d "$out/rejected.db" "$out/rejected.log" >/dev/null || fail "OMPL cannot read the log"
+$py - "$out/rejected.csv" "$out/rejected.db" <<'PY' || fail "rejected runs"
+import csv, sqlite3, sys
+runs = list(csv.DictReader(open(sys.argv[1])))
+assert len(runs) == 4, "%d runs, not 2 planners x 2" % len(runs)
+for r in runs:
+    assert r["status"] == "Invalid goal" and r["exact_solution"] == "0" and r["certified_correct"] == "0", r
+    assert float(r["time"]) == 0 and int(r["collision_checks"]) == 0, r
+db = sqlite3.connect(sys.argv[2])
+assert db.execute("select count(*) from runs where status = 2").fetchone()[0] == 4, "4 INVALID_GOAL runs in the db"
+PY
 echo "smoke_planning: ok"

@@ -114,3 +114,16 @@ TEST(PlanCli, BadInputExitsTwoWithOneLine) {
           " --planner PRM --time 1 --out " + out,
       "nowhere.json");
 }
+
+// A goal that is free by the exact reference but inside the 10 mm octree's conservative model
+// (shelf reach-low row 2): no plan, exit 1 like an unsolved query, and the output says why.
+TEST(PlanCli, MethodRejectingTheGoalIsNoPlanNotBadInput) {
+  const std::string out = (scratch_dir() / "rejected.csv").string();
+  const std::string shelf = kData + "/problems/shelf.reach-low";
+  const CommandResult r = run_command(cdecom_bin() + " plan --scene " + kData + "/scenes/shelf.json --start " + shelf +
+                                      ".start.csv --goal " + shelf + ".goal.csv --row 2 --planner RRTConnect --method " +
+                                      "fcl-octree:10:16 --time 1 --out " + out);
+  EXPECT_EQ(r.status, 1) << r.err << r.out;
+  EXPECT_NE(r.out.find("rejects the goal"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::ifstream(out).good()) << "no path is written";
+}

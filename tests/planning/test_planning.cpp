@@ -169,7 +169,32 @@ TEST(PlanningContext, BadSpecsAreInputErrors) {
   // A start through the front plate (the reference says it collides).
   const Arm hit = arm_of(s, {5.0, 0.3, 0, 0, 0.25, 0, 0, 0.2, 0});
   ASSERT_TRUE(collide(hit, CapModel::flat, ctx->exact));
-  EXPECT_THROW(ctx->set_problem(hit, straight(s)), InputError);
+  EXPECT_THROW((void)ctx->set_problem(hit, straight(s)), InputError);
+  EXPECT_THROW((void)ctx->set_problem(straight(s), hit), InputError);
+  // The reference decides what is bad input, whatever the method under test.
+  auto capsules = make_planning_context(s, "fcl-capsules:16", "ompl-discrete:0.01", CapModel::flat);
+  EXPECT_THROW((void)capsules->set_problem(hit, straight(s)), InputError);
+}
+
+// A stored problem is free by the exact reference; the 10 mm octree's conservative model puts the
+// goal of shelf reach-low row 2 inside its obstacles (found by the full planning profile). That is
+// the method's result, not bad input: set_problem says which end it rejects.
+TEST(PlanningContext, ConservativeMethodRejectingAnEndIsAResult) {
+  const Scene s = scene("shelf");
+  const std::string prefix = std::string(CDECOM_DATASETS) + "/problems/shelf.reach-low";
+  const auto starts = load_configuration_table(prefix + ".start.csv", s.arm, CapModel::flat);
+  const auto goals = load_configuration_table(prefix + ".goal.csv", s.arm, CapModel::flat);
+  ASSERT_GE(goals.size(), 2u);
+  Arm start, goal;
+  start.sections = starts[1].sections;
+  goal.sections = goals[1].sections;
+  using E = PlanningContext::Endpoints;
+  EXPECT_EQ(make_planning_context(s, "exact", "certified", CapModel::flat)->set_problem(start, goal), E::accepted);
+  auto octree = make_planning_context(s, "fcl-octree:10:16", "ompl-discrete:0.01", CapModel::flat);
+  EXPECT_EQ(octree->set_problem(start, goal), E::goal_rejected);
+  EXPECT_EQ(octree->set_problem(goal, start), E::start_rejected);
+  EXPECT_EQ(make_planning_context(s, "fcl-octree:5:16", "ompl-discrete:0.01", CapModel::flat)->set_problem(start, goal),
+            E::accepted);
 }
 
 // With self-collision on, a state whose sections meet is invalid for every method (the exact self
@@ -222,7 +247,7 @@ TEST(Planning, EveryPlannerReturnsCertifiedPaths) {
     Arm goal = straight(s);
     goal.sections[2].phi = 1.0;
     goal.sections[2].kappa = 2.0;
-    ctx->set_problem(straight(s), goal);
+    ASSERT_EQ(ctx->set_problem(straight(s), goal), PlanningContext::Endpoints::accepted);
     ctx->setup->setPlanner(make_planner(name, ctx->setup->getSpaceInformation()));
     // 2 s (one planner here uses its whole limit, the others stop at their first solution); once
     // more with 30 s where a slow (sanitizer) build found none: no timing threshold decides the test.

@@ -39,8 +39,13 @@ struct PlanningContext {
   std::shared_ptr<ompl::base::RealVectorStateSpace> space;
   std::unique_ptr<ompl::geometric::SimpleSetup> setup;
 
-  // Start and goal (InputError naming `what` when outside the ranges or invalid for this method).
-  void set_problem(const Arm& start, const Arm& goal);
+  // Which end of a problem this context's validity checker rejects. A problem must be free by the
+  // exact reference (InputError otherwise: bad input); a conservative method (an octree, inflated
+  // capsules) may still reject one end, which is a result, not bad input: it cannot plan that problem.
+  enum class Endpoints { accepted, start_rejected, goal_rejected };
+  // Start and goal (InputError naming `start` or `goal` when outside the ranges or colliding by the
+  // exact reference, self-collision included when checks say so).
+  [[nodiscard]] Endpoints set_problem(const Arm& start, const Arm& goal);
   std::vector<Arm> path_states(const ompl::geometric::PathGeometric& path) const;
   PathCertificate certify(const ompl::geometric::PathGeometric& path) const;
 };
