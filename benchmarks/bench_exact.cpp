@@ -37,8 +37,9 @@ double median(std::vector<double> v) {
 
 enum class Query { collide, distance, clearance };
 
-// single_shot: prepare_arm (validation + kinematics + bounds) and the query per configuration;
-// otherwise the arm is prepared beforehand and only the query is timed.
+// single_shot: the one-call form per configuration, as a planner calls it (validation, kinematics,
+// the bounds it needs and the query); otherwise the arm is prepared beforehand (prepare_arm, every
+// bound) and only the query is timed.
 void run(benchmark::State& state, const std::string& scene, Query query, CapModel caps, Traversal traversal,
          bool single_shot) {
   const Fixture& f = fixture(scene);
@@ -53,13 +54,13 @@ void run(benchmark::State& state, const std::string& scene, Query query, CapMode
     const std::size_t i = k++ % f.arms.size();
     const auto t0 = std::chrono::steady_clock::now();
     const PreparedArm* arm = &f.prepared[c][i];
-    if (single_shot) {
+    if (single_shot && query != Query::collide) {  // distance and clearance prepare every bound either way
       prepare_arm(f.arms[i], caps, scratch);
       arm = &scratch;
     }
     bool hit;
     if (query == Query::collide) {
-      hit = collide(*arm, f.object, options);
+      hit = single_shot ? collide(f.arms[i], caps, f.object, options) : collide(*arm, f.object, options);
     } else if (query == Query::clearance) {
       hit = !clearance_above(*arm, f.object, 0.01, options);  // "hit": clearance ≤ 1 cm
     } else {

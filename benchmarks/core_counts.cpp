@@ -68,9 +68,8 @@ extern "C" __attribute__((noinline)) double cdecom_measured_queries(const Job* j
         prepare_arm(f.arms[i], job->caps, scratch);
         sum += scratch.scale;
         break;
-      case Query::collide:  // single-shot: prepare_arm + collide, as bench_exact's single_shot
-        prepare_arm(f.arms[i], job->caps, scratch);
-        sum += collide(scratch, f.object, job->options);
+      case Query::collide:  // single-shot: the one-call collide (prepare + query), as bench_exact's single_shot
+        sum += collide(f.arms[i], job->caps, f.object, job->options);
         break;
       case Query::collide_query:
         sum += collide(f.prepared[c][i], f.object, job->options);

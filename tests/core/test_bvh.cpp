@@ -320,7 +320,7 @@ TEST(ArmMeshBVH, PropertyBvhEqualsBruteForce) {
   std::uniform_real_distribution<double> u(0, 1);
   QueryOptions brute;
   brute.traversal = Traversal::brute_force;
-  int hits = 0, inside_hits = 0;
+  int hits = 0, inside_hits = 0, far_cases = 0, far_hits = 0;
   const int n = cases(10000);
   for (int c = 0; c < n; ++c) {
     const Arm arm = random_arm(rng);
@@ -330,6 +330,16 @@ TEST(ArmMeshBVH, PropertyBvhEqualsBruteForce) {
     const PreparedArm pa = prepare_arm(arm, caps);
     const bool b1 = collide(pa, o), b0 = collide(pa, o, brute);
     ASSERT_EQ(b1, b0) << "case " << c;
+    // The one-call form skips the bounds of sections beyond the root box (its thread-local arm
+    // still holds the previous case's there): the same answer, with such sections seen.
+    ASSERT_EQ(collide(arm, caps, o), b0) << "case " << c;
+    if (!o.bvh.empty()) {
+      bool some_far = false;
+      for (const auto& s : pa.sections)
+        some_far |= squared_distance_box_box(o.bvh.nodes()[0].lo, o.bvh.nodes()[0].hi, s.backbone_box.min(),
+                                             s.backbone_box.max()) > 1.01 * s.w * s.w;
+      far_cases += some_far, far_hits += some_far && b0;
+    }
     const ArmMeshDistance d1 = distance(pa, o), d0 = distance(pa, o, brute);
     ASSERT_NEAR(d1.distance, d0.distance, 1e-12) << "case " << c;
     EXPECT_EQ(d1.collision, b1) << "case " << c;
@@ -347,4 +357,5 @@ TEST(ArmMeshBVH, PropertyBvhEqualsBruteForce) {
   EXPECT_GT(hits, n / 5);
   EXPECT_LT(hits, n * 4 / 5);
   EXPECT_GT(inside_hits, 0);
+  EXPECT_GT(far_hits, n / 50) << far_cases << " cases with a section beyond the root box";
 }

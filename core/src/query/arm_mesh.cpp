@@ -41,14 +41,16 @@ std::size_t PreparedArm::bytes() const {
          (pieces.capacity() + arc_spheres.capacity()) * sizeof(Sphere) + capsules.capacity() * sizeof(Capsule);
 }
 
-void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
+namespace {
+
+// prepare_arm in two steps. The frames: validation, kinematics, sub-arcs, section boxes and discs,
+// the scale; the piece storage sized but not filled.
+void prepare_frames(const Arm& arm, CapModel caps, PreparedArm& out) {
   validate_arm(arm, caps);
   out.caps = caps;
   out.arcs.clear();
-  out.sections.clear();  // pieces, capsules and arc_spheres are resized below and fully overwritten
-  thread_local std::vector<PieceShape> shapes;  // per section: its sub-arcs share κ and ℓ
-  shapes.clear();
-  // Frames and piece shapes live in thread-local scratch: no allocation per configuration once warm.
+  out.sections.clear();
+  // Frames live in thread-local scratch: no allocation per configuration once warm.
   thread_local ArmFrames frames;
   forward_kinematics(arm, frames);
   double max_w = 0, length = 0;
@@ -58,8 +60,6 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
     d.first_arc = static_cast<int>(out.arcs.size());
     append_subarcs(frames.start[i], sec, static_cast<int>(i), out.arcs, &frames.tip[i]);
     d.arc_count = static_cast<int>(out.arcs.size()) - d.first_arc;
-    shapes.emplace_back();
-    piece_shape(sec.kappa, out.arcs.back().len, PreparedArm::kPiecesPerArc, shapes.back());
     d.w = sec.w;
     d.backbone_box.setEmpty();  // the union of the sub-arcs' exact boxes (no trigonometry)
     for (std::size_t a = static_cast<std::size_t>(d.first_arc); a < out.arcs.size(); ++a)
@@ -73,21 +73,44 @@ void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
   out.pieces.resize(out.arcs.size() * PreparedArm::kPiecesPerArc);
   out.capsules.resize(out.pieces.size());
   out.arc_spheres.resize(out.arcs.size());
-  for (std::size_t a = 0; a < out.arcs.size(); ++a) {
-    out.arc_spheres[a] = subarc_sphere(out.arcs[a]);
+  out.base_point = arm.base.translation();
+  out.scale = out.base_point.cwiseAbs().maxCoeff() + length + max_w;
+}
+
+// The culling bounds of section si's sub-arcs: their spheres, and their pieces' capsules and spheres.
+void prepare_section_bounds(PreparedArm& out, int si) {
+  const PreparedArm::SectionData& d = out.sections[static_cast<std::size_t>(si)];
+  const SubArc& last = out.arcs[static_cast<std::size_t>(d.first_arc + d.arc_count - 1)];
+  PieceShape shape;  // the section's sub-arcs share κ and ℓ
+  piece_shape(last.kappa, last.len, PreparedArm::kPiecesPerArc, shape);
+  for (int a = d.first_arc; a < d.first_arc + d.arc_count; ++a) {
+    const auto ua = static_cast<std::size_t>(a);
+    out.arc_spheres[ua] = subarc_sphere(out.arcs[ua]);
     // Piece spheres from the capsules' chords (one backbone evaluation per piece boundary).
-    Capsule* caps_a = &out.capsules[a * PreparedArm::kPiecesPerArc];
-    const PieceShape& shape = shapes[static_cast<std::size_t>(out.arcs[a].section)];
-    subarc_piece_capsules(out.arcs[a], shape, caps_a);
+    Capsule* caps_a = &out.capsules[ua * PreparedArm::kPiecesPerArc];
+    subarc_piece_capsules(out.arcs[ua], shape, caps_a);
     for (int k = 0; k < PreparedArm::kPiecesPerArc; ++k) {
-      Sphere& sp = out.pieces[a * PreparedArm::kPiecesPerArc + static_cast<std::size_t>(k)];
+      Sphere& sp = out.pieces[ua * PreparedArm::kPiecesPerArc + static_cast<std::size_t>(k)];
       sp.centre = 0.5 * (caps_a[k].a + caps_a[k].b);
       sp.radius = 0.5 * (caps_a[k].b - caps_a[k].a).norm() * (1 + 1e-15) + 1e-15 * sp.centre.cwiseAbs().maxCoeff() +
                   shape.slack;  // the boundaries' recurrence error (PieceShape)
     }
   }
-  out.base_point = arm.base.translation();
-  out.scale = out.base_point.cwiseAbs().maxCoeff() + length + max_w;
+}
+
+// Does the object tree's root box leave section s out of reach (w + ε)? The BVH collide's first
+// test of every section, so a section it dismisses is never read further.
+bool section_beyond_root(const PreparedArm::SectionData& s, const ObjectBVH& bvh, double eps) {
+  const double reach = s.w + eps;
+  return squared_distance_box_box(bvh.nodes()[0].lo, bvh.nodes()[0].hi, s.backbone_box.min(),
+                                  s.backbone_box.max()) > reach * reach;
+}
+
+}  // namespace
+
+void prepare_arm(const Arm& arm, CapModel caps, PreparedArm& out) {
+  prepare_frames(arm, caps, out);
+  for (int i = 0; i < static_cast<int>(out.sections.size()); ++i) prepare_section_bounds(out, i);
 }
 
 PreparedArm prepare_arm(const Arm& arm, CapModel caps) {
@@ -342,6 +365,7 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
     };
     Entry stack[128];
     for (const auto& s : arm.sections) {
+      if (section_beyond_root(s, bvh, eps)) continue;  // what test(0, …) would say, first
       const double reach = s.w + eps, cut = std::nextafter(reach, kInf);
       const Vec3 blo = s.backbone_box.min(), bhi = s.backbone_box.max();
       for (int a0 = s.first_arc; a0 < s.first_arc + s.arc_count; a0 += kArcsPerGroup) {
@@ -403,7 +427,15 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
 
 bool collide(const Arm& arm, CapModel caps, const ExactObject& object, const QueryOptions& options) {
   thread_local PreparedArm prepared;
-  prepare_arm(arm, caps, prepared);
+  prepare_frames(arm, caps, prepared);
+  // The BVH collide reads no bound of a section beyond the root box (section_beyond_root, its
+  // first test): those are not built (about half the sections of the benchmark scenes). This
+  // partial arm never leaves this function.
+  const bool bvh = options.traversal == Traversal::bvh && !object.bvh.empty();
+  const double eps = contact_tolerance(prepared, object);
+  for (int i = 0; i < static_cast<int>(prepared.sections.size()); ++i)
+    if (!bvh || !section_beyond_root(prepared.sections[static_cast<std::size_t>(i)], object.bvh, eps))
+      prepare_section_bounds(prepared, i);
   return collide(prepared, object, options);
 }
 
