@@ -19,10 +19,16 @@ class ExactMethod final : public Method {
   std::size_t object_bytes() const override;
 
  private:
+  // The configuration, validated; collide() runs the one-call form on it (which builds only the
+  // bounds it reads), the other queries prepare every bound once per configuration, on first use.
+  const PreparedArm& prepared() const;
+
   CapModel caps_;
   QueryOptions options_;
   ExactObject object_;
-  PreparedArm arm_;
+  Arm configuration_;
+  mutable PreparedArm arm_;
+  mutable bool arm_ready_ = false;
 };
 
 }  // namespace cdecom
