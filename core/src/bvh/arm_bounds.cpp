@@ -43,15 +43,6 @@ void subarc_piece_spheres(const SubArc& arc, int pieces, Sphere* out) {
   }
 }
 
-namespace {
-
-inline void sincos_of(double t, double& s, double& c) {
-  s = std::sin(t);
-  c = std::cos(t);
-}
-
-}  // namespace
-
 PieceShape piece_shape(double kappa, double len, int pieces) {
   PieceShape p;
   piece_shape(kappa, len, pieces, p);
@@ -62,16 +53,17 @@ void piece_shape(double kappa, double len, int pieces, PieceShape& p) {
   p.pieces = std::clamp(pieces, 1, PieceShape::kMaxPieces);
   p.step = len / p.pieces;
   // Sagitta (1 − cos(κL/2))/|κ| = (L/2)|sin(κL/4)| sinc(κL/4): no cancellation, no 1/κ.
-  const double q = 0.25 * kappa * p.step, sq = std::sin(q);  // one sine for both factors
+  // One sine-cosine pair of q = θ/4 for everything: sin and cos of θ/2 and θ by the double-angle
+  // formulas (a few ulp each, far below `slack`; tests/core/test_bvh).
+  const double q = 0.25 * kappa * p.step, sq = std::sin(q), cq = std::cos(q);
   p.sag = 0.5 * p.step * std::abs(sq) * sinc_from(q, sq);
   // Boundary k+1 = boundary k + the first piece's offset turned by the tangent angle kκ·step (the
   // backbone is a rotated copy of itself): one arc_offset and one sincos instead of two sines per
   // boundary. The rotation recurrence errs by O(k) ulp per step, the offsets by about 1.5·10⁻¹⁴ ℓ
   // at 64 pieces (tests/core/test_bvh); `slack` = 10⁻¹² ℓ, added to every radius built from them,
   // covers that more than sixty times over.
-  const double theta = kappa * p.step, h = 0.5 * theta, sh = std::sin(h);
-  double sd = 0, cd = 1;
-  sincos_of(theta, sd, cd);
+  const double theta = kappa * p.step, h = 0.5 * theta, sh = 2 * sq * cq, ch = (cq - sq) * (cq + sq);
+  const double sd = 2 * sh * ch, cd = (ch - sh) * (ch + sh);
   // arc_offset(κ, step) written out so that Z = step·sinc(θ) reuses sin θ (same formulas).
   const Vec3 c(-p.step * sh * sinc_from(h, sh), 0.0, p.step * sinc_from(theta, sd));
   double ck = 1, sk = 0, x = 0, z = 0;

@@ -6,16 +6,22 @@
 
 namespace cdecom {
 
-Vec3 arc_offset(double kappa, double sigma) {
+namespace {
+
+// arc_offset given sin θ, θ = κσ, already computed (the same value).
+Vec3 arc_offset_from(double kappa, double sigma, double sin_theta) {
   const double theta = kappa * sigma;
   // (cos θ − 1)/κ = −σ sin(θ/2) sinc(θ/2): the 1 − cos cancellation removed (§1). sin(θ/2) is
   // evaluated once and shared with the sinc (the same value sinc(θ/2) would compute).
-  const double h = 0.5 * theta, sh = std::sin(h), h2 = h * h;
-  const double sinc_h = std::abs(h) >= 1e-4 ? sh / h : 1.0 - h2 / 6.0 + h2 * h2 / 120.0;
-  const double X = -sigma * sh * sinc_h;
-  const double Z = sigma * sinc(theta);
+  const double h = 0.5 * theta, sh = std::sin(h);
+  const double X = -sigma * sh * sinc_from(h, sh);
+  const double Z = sigma * sinc_from(theta, sin_theta);
   return {X, 0.0, Z};
 }
+
+}  // namespace
+
+Vec3 arc_offset(double kappa, double sigma) { return arc_offset_from(kappa, sigma, std::sin(kappa * sigma)); }
 
 Frame arc_transform(double kappa, double sigma) {
   const double theta = kappa * sigma;
@@ -25,13 +31,13 @@ Frame arc_transform(double kappa, double sigma) {
   A.linear() << c, 0.0, -s,  //
       0.0, 1.0, 0.0,         //
       s, 0.0, c;
-  A.translation() = arc_offset(kappa, sigma);
+  A.translation() = arc_offset_from(kappa, sigma, s);
   return A;
 }
 
 Frame frame_along_arc(const Frame& F, double kappa, double sigma) {
   const double theta = kappa * sigma, c = std::cos(theta), s = std::sin(theta);
-  const Vec3 off = arc_offset(kappa, sigma);
+  const Vec3 off = arc_offset_from(kappa, sigma, s);  // one sine of θ for the turn and the offset
   const Vec3 x = F.linear().col(0), z = F.linear().col(2);
   Frame G;
   G.linear().col(0) = c * x + s * z;

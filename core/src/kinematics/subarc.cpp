@@ -28,7 +28,9 @@ struct SubArcShape {
 };
 SubArcShape subarc_shape(double kappa, double len) {
   const double half = 0.5 * kappa * len;  // θℓ/2, |θℓ/2| ≤ π/4
-  return {0.5 * len * tanc(half), std::cos(half)};
+  // tanc = sinc/cos from one sine-cosine pair (to a few ulp of tan(t)/t; cos ≥ 1/√2 here).
+  const double sh = std::sin(half), ch = std::cos(half);
+  return {0.5 * len * (sinc_from(half, sh) / ch), ch};
 }
 
 SubArc subarc_between(const Frame& f0, const Frame& f1, double kappa, double len, int j, const SubArcShape& shape) {
