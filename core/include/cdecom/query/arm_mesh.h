@@ -3,7 +3,8 @@
 // §5 "Closed objects"): boolean collision, and separation distance with the closest pair.
 //
 // Use: prepare an ExactObject once per object, a PreparedArm once per configuration (validates
-// and runs the kinematics), then query. The one-call forms do both arm steps per call. Queries
+// and runs the kinematics), then query. The one-call forms do both arm steps per call (collide
+// builds only the bounds its traversal reads: none for a section beyond the object's box). Queries
 // on a shared const ExactObject are thread-safe (scratch storage is thread_local).
 #include <cstddef>
 #include <vector>
