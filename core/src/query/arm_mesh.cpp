@@ -23,6 +23,7 @@
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/mesh/topology.h"
 #include "cdecom/query/point_in_mesh.h"
+#include "pieces_box.h"
 #include "surface_search.h"
 
 namespace cdecom {
@@ -38,7 +39,8 @@ ExactObject prepare_object(TriangleMesh mesh) {
 
 std::size_t PreparedArm::bytes() const {
   return sizeof(*this) + arcs.capacity() * sizeof(SubArc) + sections.capacity() * sizeof(SectionData) +
-         (pieces.capacity() + arc_spheres.capacity()) * sizeof(Sphere) + capsules.capacity() * sizeof(Capsule);
+         pieces.capacity() * sizeof(PieceSpheres) + arc_spheres.capacity() * sizeof(Sphere) +
+         capsules.capacity() * sizeof(Capsule);
 }
 
 namespace {
@@ -70,8 +72,8 @@ void prepare_frames(const Arm& arm, CapModel caps, PreparedArm& out) {
     max_w = std::max(max_w, sec.w);
     length += sec.s;
   }
-  out.pieces.resize(out.arcs.size() * PreparedArm::kPiecesPerArc);
-  out.capsules.resize(out.pieces.size());
+  out.pieces.resize(out.arcs.size());
+  out.capsules.resize(out.arcs.size() * PreparedArm::kPiecesPerArc);
   out.arc_spheres.resize(out.arcs.size());
   out.base_point = arm.base.translation();
   out.scale = out.base_point.cwiseAbs().maxCoeff() + length + max_w;
@@ -89,11 +91,12 @@ void prepare_section_bounds(PreparedArm& out, int si) {
     // Piece spheres from the capsules' chords (one backbone evaluation per piece boundary).
     Capsule* caps_a = &out.capsules[ua * PreparedArm::kPiecesPerArc];
     subarc_piece_capsules(out.arcs[ua], shape, caps_a);
+    PreparedArm::PieceSpheres& ps = out.pieces[ua];
     for (int k = 0; k < PreparedArm::kPiecesPerArc; ++k) {
-      Sphere& sp = out.pieces[ua * PreparedArm::kPiecesPerArc + static_cast<std::size_t>(k)];
-      sp.centre = 0.5 * (caps_a[k].a + caps_a[k].b);
-      sp.radius = 0.5 * (caps_a[k].b - caps_a[k].a).norm() * (1 + 1e-15) + 1e-15 * sp.centre.cwiseAbs().maxCoeff() +
-                  shape.slack;  // the boundaries' recurrence error (PieceShape)
+      const Vec3 centre = 0.5 * (caps_a[k].a + caps_a[k].b);
+      ps.x[k] = centre.x(), ps.y[k] = centre.y(), ps.z[k] = centre.z();
+      ps.r[k] = 0.5 * (caps_a[k].b - caps_a[k].a).norm() * (1 + 1e-15) + 1e-15 * centre.cwiseAbs().maxCoeff() +
+                shape.slack;  // the boundaries' recurrence error (PieceShape)
     }
   }
 }
@@ -170,12 +173,14 @@ bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound, uns
   if (squared_distance_point_box(whole.centre, t.lo, t.hi) >= reach * reach) return false;
   if (plane_distance(t, whole.centre) >= reach) return false;
   if (beyond_an_edge(t, whole.centre, reach)) return false;
+  const PreparedArm::PieceSpheres& ps = arm.pieces[a];
+  double d2[kPieces];
+  detail::piece_box_squared_distances(ps, t.lo, t.hi, pieces, d2);
   for (; pieces; pieces &= pieces - 1) {
-    const int k = a * kPieces + __builtin_ctz(pieces);
-    const Sphere& s = arm.pieces[k];
-    const double cut = bound + s.radius;
-    if (squared_distance_point_box(s.centre, t.lo, t.hi) >= cut * cut) continue;
-    const Capsule& c = arm.capsules[k];
+    const int b = __builtin_ctz(pieces);
+    const double cut = bound + ps.r[b];
+    if (d2[b] >= cut * cut) continue;
+    const Capsule& c = arm.capsules[a * kPieces + b];
     // Both chord ends on one side of the plane, farther than bound + sagitta: the piece is too.
     const double ha = t.ax.normal.dot(c.a - t.v[0]), hb = t.ax.normal.dot(c.b - t.v[0]);
     if ((ha > 0) == (hb > 0) && std::min(std::abs(ha), std::abs(hb)) - c.radius >= bound) continue;
@@ -312,12 +317,13 @@ double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, 
       const Sphere& whole = arm.arc_spheres[a];
       const double ra = lb_sph + whole.radius;
       if (squared_distance_point_box(whole.centre, lo, hi) >= ra * ra) continue;
-      for (int k = a * kPieces; k < (a + 1) * kPieces; ++k) {
-        const Sphere& sp = arm.pieces[k];
-        const double r = lb_sph + sp.radius;
-        const double d2 = squared_distance_point_box(sp.centre, lo, hi);
-        if (d2 >= r * r) continue;
-        lb_sph = std::max(0.0, std::sqrt(d2) - sp.radius);
+      const PreparedArm::PieceSpheres& ps = arm.pieces[a];
+      double d2[kPieces];
+      detail::piece_box_squared_distances(ps, lo, hi, kAllPieces, d2);
+      for (int b = 0; b < kPieces; ++b) {
+        const double r = lb_sph + ps.r[b];
+        if (d2[b] >= r * r) continue;
+        lb_sph = std::max(0.0, std::sqrt(d2[b]) - ps.r[b]);
       }
     }
     if (lb_sph >= cap) continue;
@@ -386,11 +392,13 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
             if (!pieces) continue;
             const double ra = arm.arc_spheres[a].radius + reach;
             if (squared_distance_point_box(arm.arc_spheres[a].centre, node.lo, node.hi) > ra * ra) continue;
+            const PreparedArm::PieceSpheres& ps = arm.pieces[a];
+            double d2[kPieces];
+            detail::piece_box_squared_distances(ps, node.lo, node.hi, pieces, d2);
             for (; pieces; pieces &= pieces - 1) {
               const int b = __builtin_ctz(pieces);
-              const Sphere& sp = arm.pieces[a * kPieces + b];
-              const double r = sp.radius + reach;
-              const double depth = squared_distance_point_box(sp.centre, node.lo, node.hi) - r * r;
+              const double r = ps.r[b] + reach;
+              const double depth = d2[b] - r * r;
               if (depth <= 0) near |= std::uint64_t{1} << (shift + b), score = std::min(score, depth);
             }
           }
