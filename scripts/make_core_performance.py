@@ -210,8 +210,8 @@ def main():
         "targets": "issue 17: collide single-shot teapot <= 2 us, bunny <= 2.5 us; distance teapot flat <= 10 us; "
                    "kernel <= 0.5 us; batch teapot all cores >= 1e6 configurations/s"})
     results.write_table(stem, columns, rows, meta,
-                        "The exact core (bench_exact, Google Benchmark, one run): single-shot = prepare_arm + query, "
-                        "query_only = query on a prepared arm; medians over 2,000 seeded configurations; beside each "
+                        "The exact core (bench_exact, Google Benchmark, one run): single-shot = the one-call query "
+                        "(validation, kinematics, the bounds it reads, the query), query_only = query on a prepared arm; medians over 2,000 seeded configurations; beside each "
                         "the issue 17 target and, from core_counts under callgrind, instructions and (sub-arc, "
                         "triangle) pairs reaching the kernel per query")
     print("make_core_performance: wrote %s.{csv,md,tex,meta.json} (%d rows) in %.0f s" %
