@@ -148,8 +148,8 @@ class CheckedBenchmark : public ot::Benchmark {
     for (const ob::PlannerPtr& planner : planners_) {
       PlannerExperiment pe;
       pe.name = "geometric_" + planner->getName();
-      planner->params().getParams(pe.common);
       if (rejected_ != ob::PlannerStatus::UNKNOWN) {
+        planner->params().getParams(pe.common);  // never set up: as constructed
         for (unsigned j = 0; j < req.runCount; ++j) {
           pe.runs.push_back(rejected_run());
           pe.runsProgressData.emplace_back();
@@ -159,6 +159,7 @@ class CheckedBenchmark : public ot::Benchmark {
       }
       gsetup_->setPlanner(planner);
       gsetup_->setup();
+      planner->params().getParams(pe.common);  // after setup, which fills in defaults such as range
       for (unsigned j = 0; j < req.runCount; ++j) {
         planner->clear();
         gsetup_->getProblemDefinition()->clearSolutionPaths();

@@ -33,6 +33,9 @@ assert all(int(r["collision_checks"]) > 0 for r in runs), "a run without collisi
 meta = json.load(open(sys.argv[3]))
 assert "git_revision" in meta and "definitions" in meta, "provenance incomplete"
 PY
+# The logged planner settings are those after setup (which fills in RRTConnect's range from the space).
+grep -A3 "geometric_RRTConnect" "$raw"/logs/*.log | grep -m1 "^.*range = " | grep -vq "range = 0$" \
+  || fail "the log records RRTConnect's range before setup (0)"
 # Resume: nothing runs again (the task files are kept, not rewritten).
 before=$(stat -c %Y "$raw"/runs/*.csv | sort | tr '\n' ' ')
 $py "$src/scripts/run_planning.py" --build "$build" --profile smoke --results "$out" 2>"$out/resume.err"
