@@ -93,8 +93,10 @@ PlanningContext::Endpoints PlanningContext::set_problem(const Arm& start, const 
   require_in_bounds(start, *space, "start");
   require_in_bounds(goal, *space, "goal");
   // The reference first: a one-state path is certified by one exact collision query.
-  if (!certify_path({start}, caps, exact, checks).correct) throw InputError("start: collides in the scene (exact reference)");
-  if (!certify_path({goal}, caps, exact, checks).correct) throw InputError("goal: collides in the scene (exact reference)");
+  if (!certify_path({start}, caps, exact, checks).correct)
+    throw InputError("start: collides in the scene (exact reference)");
+  if (!certify_path({goal}, caps, exact, checks).correct)
+    throw InputError("goal: collides in the scene (exact reference)");
   ob::ScopedState<> s(space), g(space);
   arm_to_state(start, s.get());
   arm_to_state(goal, g.get());

@@ -49,12 +49,12 @@ struct PreparedArm {
   struct PieceSpheres {
     double x[kPiecesPerArc], y[kPiecesPerArc], z[kPiecesPerArc], r[kPiecesPerArc];
   };
-  std::vector<Sphere> arc_spheres;     // one per sub-arc (§4.5), checked before its pieces
-  std::vector<PieceSpheres> pieces;    // one per sub-arc: its kPiecesPerArc piece spheres
-  std::vector<Capsule> capsules;       // chord capsules of the same pieces (tighter, for triangles):
-                                       // sub-arc a owns [a·kPiecesPerArc, (a+1)·kPiecesPerArc)
-  Vec3 base_point = Vec3::Zero();   // p_0, used for containment
-  double scale = 0;                 // |p_0|_∞ + Σ s_i + max w_i: the arm's part of L (§4.3)
+  std::vector<Sphere> arc_spheres;   // one per sub-arc (§4.5), checked before its pieces
+  std::vector<PieceSpheres> pieces;  // one per sub-arc: its kPiecesPerArc piece spheres
+  std::vector<Capsule> capsules;     // chord capsules of the same pieces (tighter, for triangles):
+                                     // sub-arc a owns [a·kPiecesPerArc, (a+1)·kPiecesPerArc)
+  Vec3 base_point = Vec3::Zero();    // p_0, used for containment
+  double scale = 0;                  // |p_0|_∞ + Σ s_i + max w_i: the arm's part of L (§4.3)
   std::size_t bytes() const;
 };
 
