@@ -1,12 +1,16 @@
 // Batch queries over std::thread: bit-identical to the serial loop for any thread count.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstring>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "cdecom/error.h"
 #include "cdecom/mesh/procedural.h"
 #include "cdecom/query/batch.h"
+#include "parallel_blocks.h"
 #include "query_test_util.h"
 
 using namespace cdecom;
@@ -60,4 +64,29 @@ TEST(Batch, BadConfigurationIsNamedAndNothingRuns) {
   }
   EXPECT_EQ(collide_batch(arms, CapModel::round, o, {}, 2).size(), 5u);
   EXPECT_TRUE(collide_batch({}, CapModel::round, o).empty());
+}
+
+// The loop under every batch: each index runs exactly once, whatever the size against the chunk and
+// the thread count, and the exception rethrown is the lowest index's, as in the serial loop.
+TEST(ParallelBlocks, EveryIndexOnceAndTheFirstErrorWins) {
+  for (std::size_t n : {0u, 1u, 31u, 32u, 33u, 1000u, 4097u}) {
+    for (unsigned threads : {1u, 2u, 3u, 8u, 0u}) {
+      std::vector<std::atomic<int>> runs(n);
+      detail::parallel_blocks(n, threads, [&](std::size_t k) { runs[k].fetch_add(1); });
+      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(runs[k].load(), 1) << "n " << n << " threads " << threads << " k " << k;
+    }
+  }
+  for (unsigned threads : {1u, 2u, 3u, 8u}) {
+    std::atomic<int> ran{0};
+    try {
+      detail::parallel_blocks(1000, threads, [&](std::size_t k) {
+        ran.fetch_add(1);
+        if (k == 999 || k == 700 || k == 100) throw std::runtime_error(std::to_string(k));
+      });
+      FAIL() << "expected an exception, threads " << threads;
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "100") << threads;
+    }
+    EXPECT_GT(ran.load(), 100) << threads;
+  }
 }

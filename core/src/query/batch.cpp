@@ -1,4 +1,4 @@
-// Deterministic static partition over std::thread (parallel_blocks.h).
+// Parallel loop over std::thread (parallel_blocks.h).
 #include "cdecom/query/batch.h"
 
 #include <algorithm>

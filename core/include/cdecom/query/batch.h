@@ -1,7 +1,7 @@
 #pragma once
-// Many arm configurations against one object, over all cores with std::thread. Configurations
-// are split into contiguous blocks, one per thread, each result written to its own slot, so the
-// output is bit-identical to the serial loop whatever the thread count.
+// Many arm configurations against one object, over all cores with std::thread. Threads take
+// chunks of configurations as they finish, each result written to its own slot, so the output is
+// bit-identical to the serial loop whatever the thread count.
 #include <cstdint>
 #include <vector>
 
