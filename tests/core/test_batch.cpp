@@ -73,7 +73,8 @@ TEST(ParallelBlocks, EveryIndexOnceAndTheFirstErrorWins) {
     for (unsigned threads : {1u, 2u, 3u, 8u, 0u}) {
       std::vector<std::atomic<int>> runs(n);
       detail::parallel_blocks(n, threads, [&](std::size_t k) { runs[k].fetch_add(1); });
-      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(runs[k].load(), 1) << "n " << n << " threads " << threads << " k " << k;
+      for (std::size_t k = 0; k < n; ++k)
+        ASSERT_EQ(runs[k].load(), 1) << "n " << n << " threads " << threads << " k " << k;
     }
   }
   for (unsigned threads : {1u, 2u, 3u, 8u}) {

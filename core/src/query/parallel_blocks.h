@@ -14,7 +14,7 @@ namespace cdecom::detail {
 
 // Runs body(k) for k in [0, n). Threads claim chunks of kChunk indices from a shared counter, so a
 // thread slowed by harder configurations or by another process on its core does not hold up the
-// others (contiguous halves left one of two cores idle a tenth of the time). Every chunk runs; the
+// others (in one noisy run, contiguous halves kept 1.79 of two cores busy). Every chunk runs; the
 // exception of the lowest failing chunk is rethrown, the one the serial loop would meet first.
 template <class Body>
 void parallel_blocks(std::size_t n, unsigned threads, Body body) {
