@@ -6,7 +6,7 @@
 1. Batch: Exact.collide over 100,000 seeded teapot configurations (one call, every core) against
    bench_exact's Batch100k/teapot/all_cores (collide_batch on the same configurations).
 2. Single call: Exact.collide(q), one configuration per call, over bench_exact's 2,000 seeded
-   configurations, against Exact/collide/teapot/flat/bvh/single_shot (prepare_arm + collide).
+   configurations, against Exact/collide/teapot/flat/bvh/single_shot (the one-call collide).
 The C++ side runs before and after the Python side, so drift of the machine shows. Release
 binaries; on a shared machine every figure is noisy.
 """
