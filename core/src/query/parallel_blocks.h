@@ -18,13 +18,14 @@ namespace cdecom::detail {
 // exception of the lowest failing chunk is rethrown, the one the serial loop would meet first.
 template <class Body>
 void parallel_blocks(std::size_t n, unsigned threads, Body body) {
+  constexpr std::size_t kChunk = 32;  // about 0.1 ms of queries: the counter costs nothing beside it
   unsigned t = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-  t = static_cast<unsigned>(std::min<std::size_t>(t, std::max<std::size_t>(n, 1)));
+  // No more threads than chunks: a thread that could claim none would only pay its start.
+  t = static_cast<unsigned>(std::min<std::size_t>(t, std::max<std::size_t>((n + kChunk - 1) / kChunk, 1)));
   if (t <= 1) {
     for (std::size_t k = 0; k < n; ++k) body(k);
     return;
   }
-  constexpr std::size_t kChunk = 32;  // about 0.1 ms of queries: the counter costs nothing beside it
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
   std::size_t error_chunk = n;
