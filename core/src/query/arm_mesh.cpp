@@ -79,9 +79,10 @@ void prepare_frames(const Arm& arm, CapModel caps, PreparedArm& out) {
   out.scale = out.base_point.cwiseAbs().maxCoeff() + length + max_w;
 }
 
-// The culling bounds of section si's sub-arcs: their spheres, and their pieces' capsules and spheres.
+// The culling bounds of section si: its circle; its sub-arcs' spheres, and their pieces' capsules and spheres.
 void prepare_section_bounds(PreparedArm& out, int si) {
-  const PreparedArm::SectionData& d = out.sections[static_cast<std::size_t>(si)];
+  PreparedArm::SectionData& d = out.sections[static_cast<std::size_t>(si)];
+  d.circle = section_circle(out.arcs[static_cast<std::size_t>(d.first_arc)]);
   const SubArc& last = out.arcs[static_cast<std::size_t>(d.first_arc + d.arc_count - 1)];
   PieceShape shape;  // the section's sub-arcs share κ and ℓ
   piece_shape(last.kappa, last.len, PreparedArm::kPiecesPerArc, shape);
@@ -302,7 +303,8 @@ void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps,
 }
 
 // Lower bound on the clearance of the node box against the whole arm (§4.5): per section the
-// larger of the backbone-AABB bound and the sphere bound, minimised over sections.
+// largest of the backbone-AABB bound, the circle bound (arc_circle.h) and the sphere bound,
+// minimised over sections.
 double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, double best) {
   double lb = kInf;
   for (const PreparedArm::SectionData& s : arm.sections) {
@@ -311,6 +313,8 @@ double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, 
     if (!(cap > 0)) continue;  // this section's bound is ≥ −w, so it cannot lower lb
     const double box2 = squared_distance_box_box(lo, hi, s.backbone_box.min(), s.backbone_box.max());
     if (box2 >= cap * cap) continue;
+    const double lb_circle = circle_box_lower_bound(s.circle, lo, hi);
+    if (lb_circle >= cap) continue;
     double lb_sph = cap;  // in backbone units; values ≥ cap cannot lower lb
     for (int a = s.first_arc; a < s.first_arc + s.arc_count; ++a) {
       // The sub-arc sphere bounds its pieces from below: skip them when it cannot lower lb_sph.
@@ -327,7 +331,7 @@ double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, 
       }
     }
     if (lb_sph >= cap) continue;
-    lb = std::min(lb, std::max(std::sqrt(box2), lb_sph) - s.w);
+    lb = std::min(lb, std::max({std::sqrt(box2), lb_sph, lb_circle}) - s.w);
   }
   return lb;
 }
@@ -424,6 +428,7 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
           for (int k = node.first; k < node.first + node.count; ++k) {
             const Tri t = tree_tri(bvh, k);
             if (squared_distance_box_box(t.lo, t.hi, blo, bhi) > reach * reach) continue;
+            if (circle_beyond_triangle(s.circle, t.v, t.ax, cut)) continue;  // before any sub-arc
             if (section_collides(arm, s, t, eps, true, a0, a1, e.near, cut)) return true;
           }
         }
@@ -505,6 +510,9 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
           const double lb_box =
               std::sqrt(squared_distance_box_box(t.lo, t.hi, s.backbone_box.min(), s.backbone_box.max())) - s.w;
           if (lb_box >= best.clearance) continue;
+          // Beyond best + w from the circle, the tube is beyond best, and so are the end discs
+          // (each within w of a backbone point).
+          if (circle_beyond_triangle(s.circle, t.v, t.ax, best.clearance + s.w)) continue;
           section_clearance(arm, si, t, eps, true, best);
         }
       }

@@ -12,6 +12,7 @@
 #include "cdecom/arm.h"
 #include "cdecom/bvh/arm_bounds.h"
 #include "cdecom/bvh/object_bvh.h"
+#include "cdecom/bvh/arc_circle.h"
 #include "cdecom/distance/point_disc.h"
 #include "cdecom/kinematics/subarc.h"
 #include "cdecom/mesh/triangle_mesh.h"
@@ -41,6 +42,7 @@ struct PreparedArm {
     double w = 0;
     Eigen::AlignedBox3d backbone_box;  // exact backbone AABB (§4.5), not inflated
     Disc start, end;                   // end discs D(0), D(s)
+    ArcCircle circle;                  // the circle the backbone lies on (culling only)
   };
   CapModel caps = CapModel::flat;
   std::vector<SubArc> arcs;
