@@ -303,35 +303,32 @@ void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps,
 }
 
 // Lower bound on the clearance of the node box against the whole arm (§4.5): per section the
-// largest of the backbone-AABB bound, the circle bound (arc_circle.h) and the sphere bound,
-// minimised over sections.
+// largest of the backbone-AABB bound, the circle bound (arc_circle.h) and the sub-arc spheres'
+// bound, minimised over sections. The piece spheres are left to the triangles: with the circle,
+// tightening node bounds by them cost more than it saved (callgrind, every benchmark scene).
 double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, double best) {
   double lb = kInf;
   for (const PreparedArm::SectionData& s : arm.sections) {
-    // Squared comparisons first: most sections and pieces are dismissed without a sqrt.
+    // Squared comparisons first: most sections and sub-arcs are dismissed without a sqrt.
     const double cap = std::min(lb, best) + s.w;
     if (!(cap > 0)) continue;  // this section's bound is ≥ −w, so it cannot lower lb
     const double box2 = squared_distance_box_box(lo, hi, s.backbone_box.min(), s.backbone_box.max());
     if (box2 >= cap * cap) continue;
     const double lb_circle = circle_box_lower_bound(s.circle, lo, hi);
     if (lb_circle >= cap) continue;
+    // The section's bound is the largest of the three: once the spheres' falls to the other two,
+    // no further sub-arc can change it.
+    const double floor = std::max(std::sqrt(box2), lb_circle);
     double lb_sph = cap;  // in backbone units; values ≥ cap cannot lower lb
-    for (int a = s.first_arc; a < s.first_arc + s.arc_count; ++a) {
-      // The sub-arc sphere bounds its pieces from below: skip them when it cannot lower lb_sph.
+    for (int a = s.first_arc; a < s.first_arc + s.arc_count && lb_sph > floor; ++a) {
       const Sphere& whole = arm.arc_spheres[a];
       const double ra = lb_sph + whole.radius;
-      if (squared_distance_point_box(whole.centre, lo, hi) >= ra * ra) continue;
-      const PreparedArm::PieceSpheres& ps = arm.pieces[a];
-      double d2[kPieces];
-      detail::piece_box_squared_distances(ps, lo, hi, kAllPieces, d2);
-      for (int b = 0; b < kPieces; ++b) {
-        const double r = lb_sph + ps.r[b];
-        if (d2[b] >= r * r) continue;
-        lb_sph = std::max(0.0, std::sqrt(d2[b]) - ps.r[b]);
-      }
+      const double d2w = squared_distance_point_box(whole.centre, lo, hi);
+      if (d2w >= ra * ra) continue;
+      lb_sph = std::max(0.0, std::sqrt(d2w) - whole.radius);
     }
     if (lb_sph >= cap) continue;
-    lb = std::min(lb, std::max({std::sqrt(box2), lb_sph, lb_circle}) - s.w);
+    lb = std::min(lb, std::max(floor, lb_sph) - s.w);
   }
   return lb;
 }
