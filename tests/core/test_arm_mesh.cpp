@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -71,6 +72,46 @@ TEST(DiscTriangle, AgainstPolarSamplingOfTheDisc) {
     zero += r.distance == 0;
   }
   EXPECT_GT(zero, cases(1000) / 20);
+}
+
+TEST(DiscTriangle, CutFormsGiveTheUncutResultBelowTheCut) {
+  // The cut forms (disc_triangle.h): with the rim given, or built only when its circle could beat
+  // the vertices and the cut. At or below the cut they equal the uncut result exactly (distance and
+  // pair); above it they report a distance above the cut.
+  std::mt19937_64 rng(46);
+  std::uniform_real_distribution<double> u(0, 1);
+  int vertices_win = 0, below = 0, above = 0;
+  for (int c = 0; c < cases(3000); ++c) {
+    const Disc disc{0.2 * random_unit(rng), random_unit(rng), 0.05 + 0.1 * u(rng)};
+    const Vec3 centre = disc.centre + 0.4 * u(rng) * random_unit(rng);
+    const double size = c % 2 ? 0.05 : 0.2;
+    const Vec3 a = centre + size * random_unit(rng), b = centre + size * random_unit(rng), cc = centre + size * random_unit(rng);
+    const std::array<SubArc, 4> rim = disc_rim(disc);
+    const DiscTriangleResult exact = distance_disc_triangle(disc, rim, a, b, cc);
+    // The candidates before the rim: the result when the rim is skipped.
+    double vertices = INFINITY;
+    for (const Vec3* v : {&a, &b, &cc}) vertices = std::min(vertices, distance_point_disc(*v, disc));
+    vertices_win += exact.distance > 0 && exact.distance == vertices;
+    for (double f : {0.0, 0.5, 0.999, 1.0, 1.001, 2.0, double{INFINITY}}) {
+      const double upper = std::isinf(f) ? f : f * exact.distance;
+      for (int form = 0; form < 2; ++form) {
+        const DiscTriangleResult r =
+            form == 0 ? distance_disc_triangle(disc, rim, a, b, cc, upper) : distance_disc_triangle(disc, a, b, cc, upper);
+        if (exact.distance <= upper) {
+          ++below;
+          EXPECT_EQ(r.distance, exact.distance) << c << " f " << f << " form " << form;
+          EXPECT_EQ(r.on_disc, exact.on_disc) << c;
+          EXPECT_EQ(r.on_triangle, exact.on_triangle) << c;
+        } else {
+          ++above;
+          EXPECT_GT(r.distance, upper) << c << " f " << f << " form " << form;
+        }
+      }
+    }
+  }
+  EXPECT_GT(vertices_win, cases(3000) / 10);  // where the rim may be skipped
+  EXPECT_GT(below, 0);
+  EXPECT_GT(above, 0);
 }
 
 TEST(ArmMesh, U6EndCapMatters) {

@@ -18,4 +18,12 @@ ArcCircle section_circle(const SubArc& arc) {
   return c;
 }
 
+ArcCircle circle_about(const Vec3& centre, const Vec3& axis, double r) {
+  ArcCircle c;
+  c.centre = centre, c.axis = axis, c.radius = r;
+  c.slack = 1e-12 * (r + centre.cwiseAbs().maxCoeff());
+  c.valid = r > 0;
+  return c;
+}
+
 }  // namespace cdecom

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cdecom/bvh/arc_circle.h"
 #include "cdecom/distance/subarc_triangle.h"
 #include "cdecom/kinematics/forward.h"
 
@@ -60,10 +61,11 @@ std::array<SubArc, 4> disc_rim(const Disc& disc) {
   return rim;
 }
 
-DiscTriangleResult distance_disc_triangle(const Disc& disc, const std::array<SubArc, 4>& rim,
-                                          const Vec3& v0, const Vec3& v1, const Vec3& v2) {
+namespace {
+
+// The crossing test and the vertex–disc distances δ_D: the candidates before the rim.
+DiscTriangleResult before_rim(const Disc& disc, const Vec3* const v[3]) {
   DiscTriangleResult r;
-  const Vec3* v[3] = {&v0, &v1, &v2};
   for (int k = 0; k < 3; ++k) {
     Vec3 x;
     if (segment_meets_disc(*v[k], *v[(k + 1) % 3], disc, x)) {
@@ -76,11 +78,42 @@ DiscTriangleResult distance_disc_triangle(const Disc& disc, const std::array<Sub
     const double d = distance_point_disc(*v[k], disc);
     if (d < r.distance) r.distance = d, r.on_triangle = *v[k], r.on_disc = closest_point_disc(*v[k], disc);
   }
+  return r;
+}
+
+// The rim's quarter-arcs, each cut at the best so far (and the caller's cut): a cut kernel gives
+// the uncut result whenever that would replace the best, so the minimum and its pair are unchanged.
+void offer_rim(const std::array<SubArc, 4>& rim, const Vec3& v0, const Vec3& v1, const Vec3& v2, double upper,
+               DiscTriangleResult& r) {
   for (const SubArc& arc : rim) {
-    const SubArcTriangleResult k = distance_subarc_triangle(arc, v0, v1, v2);
-    if (k.distance < r.distance) r.distance = k.distance, r.on_disc = k.on_arc, r.on_triangle = k.on_triangle;
     if (r.distance == 0) break;
+    const SubArcTriangleResult k = distance_subarc_triangle(arc, v0, v1, v2, std::min(r.distance, upper), false);
+    if (k.distance < r.distance) r.distance = k.distance, r.on_disc = k.on_arc, r.on_triangle = k.on_triangle;
   }
+}
+
+}  // namespace
+
+DiscTriangleResult distance_disc_triangle(const Disc& disc, const std::array<SubArc, 4>& rim,
+                                          const Vec3& v0, const Vec3& v1, const Vec3& v2, double upper) {
+  const Vec3* v[3] = {&v0, &v1, &v2};
+  DiscTriangleResult r = before_rim(disc, v);
+  offer_rim(rim, v0, v1, v2, upper, r);
+  return r;
+}
+
+DiscTriangleResult distance_disc_triangle(const Disc& disc, const Vec3& v0, const Vec3& v1, const Vec3& v2,
+                                          double upper) {
+  const Vec3* v[3] = {&v0, &v1, &v2};
+  DiscTriangleResult r = before_rim(disc, v);
+  if (r.distance == 0) return r;
+  // The rim lies on its circle: when that is no nearer than the candidates so far (or the cut),
+  // no rim point can replace them (arc_circle.h; without axes its exact point–triangle test decides).
+  const Vec3 tv[3] = {v0, v1, v2};
+  if (circle_beyond_triangle(circle_about(disc.centre, disc.normal, disc.radius), tv, TriangleAxes{},
+                             std::min(r.distance, upper)))
+    return r;
+  offer_rim(disc_rim(disc), v0, v1, v2, upper, r);
   return r;
 }
 

@@ -294,7 +294,7 @@ void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps,
       if (beyond) continue;
       if (distance_point_triangle(disc.centre, t.v[0], t.v[1], t.v[2]) - disc.radius >= best.clearance) continue;
     }
-    const DiscTriangleResult r = distance_disc_triangle(disc, t.v[0], t.v[1], t.v[2]);
+    const DiscTriangleResult r = distance_disc_triangle(disc, t.v[0], t.v[1], t.v[2], best.clearance);
     if (r.distance < best.clearance) {
       best.clearance = r.distance, best.section = si, best.triangle = t.index;
       best.on_arm = r.on_disc, best.on_object = r.on_triangle;

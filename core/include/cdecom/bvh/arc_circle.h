@@ -33,6 +33,10 @@ struct ArcCircle {
 // and bound nothing.
 ArcCircle section_circle(const SubArc& first);
 
+// The circle of radius r > 0 about `centre` in the plane normal to the unit `axis` (a disc's rim),
+// with the slack for its own rounding and that of sub-arcs built on it (10⁻¹² of r + |centre|∞).
+ArcCircle circle_about(const Vec3& centre, const Vec3& axis, double r);
+
 // Is the circle (hence the sub-arc) certainly at least `bound` (≥ 0) from the closed triangle
 // v[0..2] with axes ax (triangle_axes)? False when that is not certain. From the signed heights h
 // above the circle's plane and the distances ρ from its axis: a point at height h and axis distance

@@ -3,6 +3,7 @@
 // (design note §4.4 "Flat clearance"): 0 if an edge of T crosses the disc, else the minimum of the
 // vertex–disc distances δ_D and the kernel §4.1 applied to the rim as 4 quarter-arcs.
 #include <array>
+#include <limits>
 
 #include "cdecom/distance/point_disc.h"
 #include "cdecom/kinematics/subarc.h"
@@ -20,12 +21,15 @@ struct DiscTriangleResult {
 std::array<SubArc, 4> disc_rim(const Disc& disc);
 
 // rim must be disc_rim(disc); passing it lets callers build it once per configuration.
+// The cut form, as the kernel's (subarc_triangle.h): only distances ≤ upper (≥ 0) matter. When the
+// distance is ≤ upper the result is exactly the uncut one; otherwise its distance is > upper.
 DiscTriangleResult distance_disc_triangle(const Disc& disc, const std::array<SubArc, 4>& rim,
-                                          const Vec3& v0, const Vec3& v1, const Vec3& v2);
+                                          const Vec3& v0, const Vec3& v1, const Vec3& v2,
+                                          double upper = std::numeric_limits<double>::infinity());
 
-inline DiscTriangleResult distance_disc_triangle(const Disc& disc, const Vec3& v0, const Vec3& v1,
-                                                 const Vec3& v2) {
-  return distance_disc_triangle(disc, disc_rim(disc), v0, v1, v2);
-}
+// The same, building the rim only when the rim's circle could come nearer than the vertices and
+// the cut (a clearance search calls this per triangle, and most calls never need it).
+DiscTriangleResult distance_disc_triangle(const Disc& disc, const Vec3& v0, const Vec3& v1, const Vec3& v2,
+                                          double upper = std::numeric_limits<double>::infinity());
 
 }  // namespace cdecom
