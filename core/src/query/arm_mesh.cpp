@@ -483,19 +483,37 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
     thread_local std::vector<std::pair<double, int>> heap;
     heap.clear();
     const auto cmp = std::greater<std::pair<double, int>>();
-    heap.emplace_back(node_lower_bound(arm, nodes[0].lo, nodes[0].hi, kInf), 0);
-    while (!heap.empty() && running()) {
-      std::pop_heap(heap.begin(), heap.end(), cmp);
-      const auto [lb, ni] = heap.back();
-      heap.pop_back();
+    const auto push = [&](const std::pair<double, int>& e) {
+      heap.push_back(e);
+      std::push_heap(heap.begin(), heap.end(), cmp);
+    };
+    // The node to visit next: taken from the heap, or the nearer child of the last one when that
+    // is the heap's minimum anyway (then the order is the same and two heap operations are saved).
+    std::pair<double, int> next{node_lower_bound(arm, nodes[0].lo, nodes[0].hi, kInf), 0};
+    bool have_next = true;
+    while (running()) {
+      if (!have_next) {
+        if (heap.empty()) break;
+        std::pop_heap(heap.begin(), heap.end(), cmp);
+        next = heap.back();
+        heap.pop_back();
+      }
+      have_next = false;
+      const auto [lb, ni] = next;
       if (lb >= best.clearance) break;
       const ObjectBVH::Node& node = nodes[ni];
       if (!node.leaf()) {
-        for (int c = node.first; c <= node.first + 1; ++c) {
-          const double clb = node_lower_bound(arm, nodes[c].lo, nodes[c].hi, best.clearance);
-          if (clb < best.clearance) {
-            heap.emplace_back(clb, c);
-            std::push_heap(heap.begin(), heap.end(), cmp);
+        std::pair<double, int> near{node_lower_bound(arm, nodes[node.first].lo, nodes[node.first].hi, best.clearance),
+                                    node.first};
+        std::pair<double, int> far{
+            node_lower_bound(arm, nodes[node.first + 1].lo, nodes[node.first + 1].hi, best.clearance), node.first + 1};
+        if (far < near) std::swap(near, far);
+        if (far.first < best.clearance) push(far);
+        if (near.first < best.clearance) {
+          if (heap.empty() || near < heap.front()) {
+            next = near, have_next = true;
+          } else {
+            push(near);
           }
         }
         continue;
@@ -504,9 +522,8 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
         const Tri t = tree_tri(bvh, k);
         for (int si = 0; si < nsec; ++si) {
           const auto& s = arm.sections[si];
-          const double lb_box =
-              std::sqrt(squared_distance_box_box(t.lo, t.hi, s.backbone_box.min(), s.backbone_box.max())) - s.w;
-          if (lb_box >= best.clearance) continue;
+          const double reach = best.clearance + s.w;  // backbone distances ≥ reach cannot improve
+          if (squared_distance_box_box(t.lo, t.hi, s.backbone_box.min(), s.backbone_box.max()) >= reach * reach) continue;
           // Beyond best + w from the circle, the tube is beyond best, and so are the end discs
           // (each within w of a backbone point).
           if (circle_beyond_triangle(s.circle, t.v, t.ax, best.clearance + s.w)) continue;
