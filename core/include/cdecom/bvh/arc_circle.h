@@ -23,7 +23,7 @@ struct ArcCircle {
   Vec3 axis = Vec3::UnitY();  // unit normal of the circle's plane
   double radius = 0;          // 1/|κ|
   double slack = 0;           // subtracted from every bound: the circle's and the bound's rounding
-  bool valid = false;         // false for a straight or nearly straight sub-arc: no bound then
+  bool valid = false;         // false for a straight or nearly straight section: no bound then
 };
 
 // The circle of the section whose first sub-arc is `first`: centre B0 − x/κ (the arc turns towards
