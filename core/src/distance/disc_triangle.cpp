@@ -64,19 +64,19 @@ std::array<SubArc, 4> disc_rim(const Disc& disc) {
 namespace {
 
 // The crossing test and the vertex–disc distances δ_D: the candidates before the rim.
-DiscTriangleResult before_rim(const Disc& disc, const Vec3* const v[3]) {
+DiscTriangleResult before_rim(const Disc& disc, const Vec3* v) {
   DiscTriangleResult r;
   for (int k = 0; k < 3; ++k) {
     Vec3 x;
-    if (segment_meets_disc(*v[k], *v[(k + 1) % 3], disc, x)) {
+    if (segment_meets_disc(v[k], v[(k + 1) % 3], disc, x)) {
       r.distance = 0, r.on_disc = x, r.on_triangle = x;
       return r;
     }
   }
   r.distance = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k) {
-    const double d = distance_point_disc(*v[k], disc);
-    if (d < r.distance) r.distance = d, r.on_triangle = *v[k], r.on_disc = closest_point_disc(*v[k], disc);
+    const double d = distance_point_disc(v[k], disc);
+    if (d < r.distance) r.distance = d, r.on_triangle = v[k], r.on_disc = closest_point_disc(v[k], disc);
   }
   return r;
 }
@@ -96,7 +96,7 @@ void offer_rim(const std::array<SubArc, 4>& rim, const Vec3& v0, const Vec3& v1,
 
 DiscTriangleResult distance_disc_triangle(const Disc& disc, const std::array<SubArc, 4>& rim,
                                           const Vec3& v0, const Vec3& v1, const Vec3& v2, double upper) {
-  const Vec3* v[3] = {&v0, &v1, &v2};
+  const Vec3 v[3] = {v0, v1, v2};
   DiscTriangleResult r = before_rim(disc, v);
   offer_rim(rim, v0, v1, v2, upper, r);
   return r;
@@ -104,13 +104,12 @@ DiscTriangleResult distance_disc_triangle(const Disc& disc, const std::array<Sub
 
 DiscTriangleResult distance_disc_triangle(const Disc& disc, const Vec3& v0, const Vec3& v1, const Vec3& v2,
                                           double upper) {
-  const Vec3* v[3] = {&v0, &v1, &v2};
+  const Vec3 v[3] = {v0, v1, v2};
   DiscTriangleResult r = before_rim(disc, v);
   if (r.distance == 0) return r;
   // The rim lies on its circle: when that is no nearer than the candidates so far (or the cut),
   // no rim point can replace them (arc_circle.h; without axes its exact point–triangle test decides).
-  const Vec3 tv[3] = {v0, v1, v2};
-  if (circle_beyond_triangle(circle_about(disc.centre, disc.normal, disc.radius), tv, TriangleAxes{},
+  if (circle_beyond_triangle(circle_about(disc.centre, disc.normal, disc.radius), v, TriangleAxes{},
                              std::min(r.distance, upper)))
     return r;
   offer_rim(disc_rim(disc), v0, v1, v2, upper, r);

@@ -229,10 +229,11 @@ double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double
 }
 
 // Does section s meet triangle t (backbone within w + ε, §4.4)? Sub-arcs [a0, a1) of it, and with
-// cull only the pieces in `near` (bit kPieces·(a − a0) + k: piece k of sub-arc a), culled against
+// cull the section's circle first (arc_circle.h), then only the pieces in `near` (bit kPieces·(a − a0) + k: piece k of sub-arc a), culled against
 // cut = nextafter(w + ε, +∞) (computed once per section by the caller).
 bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s, const Tri& t, double eps,
                       bool cull, int a0, int a1, std::uint64_t near, double cut) {
+  if (cull && circle_beyond_triangle(s.circle, t.v, t.ax, cut)) return false;  // before any sub-arc
   const double reach = s.w + eps;
   const bool flat = arm.caps == CapModel::flat;
   for (int a = a0; a < a1; ++a) {
@@ -264,9 +265,13 @@ void offer_tube(Best& best, double d, double w, const Vec3& pa, const Vec3& pt, 
   best.on_arm = c > 0 ? Vec3(pa + (w / d) * (pt - pa)) : pt;
 }
 
-// Clearance between section s and triangle t, offered to `best` (§4.4 "Flat clearance").
+// Clearance between section s and triangle t, offered to `best` (§4.4 "Flat clearance"); with
+// cull, pruned by the section's circle and the sub-arcs' bounds against best + w.
 void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps, bool cull, Best& best) {
   const PreparedArm::SectionData& s = arm.sections[si];
+  // Beyond best + w from the circle, the tube is beyond best, and so are the end discs (each
+  // within w of a backbone point).
+  if (cull && circle_beyond_triangle(s.circle, t.v, t.ax, best.clearance + s.w)) return;
   const bool flat = arm.caps == CapModel::flat;
   for (int a = s.first_arc; a < s.first_arc + s.arc_count; ++a) {
     const SubArc& arc = arm.arcs[a];
@@ -425,7 +430,6 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
           for (int k = node.first; k < node.first + node.count; ++k) {
             const Tri t = tree_tri(bvh, k);
             if (squared_distance_box_box(t.lo, t.hi, blo, bhi) > reach * reach) continue;
-            if (circle_beyond_triangle(s.circle, t.v, t.ax, cut)) continue;  // before any sub-arc
             if (section_collides(arm, s, t, eps, true, a0, a1, e.near, cut)) return true;
           }
         }
@@ -524,9 +528,6 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
           const auto& s = arm.sections[si];
           const double reach = best.clearance + s.w;  // backbone distances ≥ reach cannot improve
           if (squared_distance_box_box(t.lo, t.hi, s.backbone_box.min(), s.backbone_box.max()) >= reach * reach) continue;
-          // Beyond best + w from the circle, the tube is beyond best, and so are the end discs
-          // (each within w of a backbone point).
-          if (circle_beyond_triangle(s.circle, t.v, t.ax, best.clearance + s.w)) continue;
           section_clearance(arm, si, t, eps, true, best);
         }
       }
