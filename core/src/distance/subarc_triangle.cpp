@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <initializer_list>
 
 #include "cdecom/distance/point_subarc.h"
 #include "cdecom/distance/point_triangle.h"
@@ -50,6 +51,57 @@ struct Best {
 // midpoint M: the arc lies in the ball (M, ρ) for bends ≤ π (§4.5 "Sub-arc sphere").
 inline bool cannot_improve(double dist_m, double rho, double best) { return dist_m - rho > best; }
 
+// Which features' Voronoi regions the control triangle B0 B1 B2 misses. With edge i from V_i to
+// V_{i+1} (E_i = V_{i+1} − V_i) and s = (x − V_i)·E_i: edge i's region lies in 0 ≤ s ≤ |E_i|² and
+// on the outer side of the edge's plane normal to the triangle; vertex V_j's region has
+// s_{j−1} ≥ |E_{j−1}|² and s_j ≤ 0; the face's region is the prism over the triangle. Margins:
+// the dot products err by a few u·|B_k − V_i|·|E_i| (tol); through the unit normal, whose
+// direction errs by u·diam²/(2·area) (triangle_normal.h), the in-plane normals' tests by that much more.
+struct FeatureRegions {
+  int skip_edge = 0, skip_vertex = 0;  // bit i: edge i, vertex i
+  bool skip_face = false;
+  const Vec3* B[3];
+  const Vec3* const* V;
+  Vec3 E[3];
+  double tol;
+
+  FeatureRegions(const SubArc& arc, const Vec3* const* v, std::initializer_list<Vec3> edges)
+      : B{&arc.B0, &arc.B1, &arc.B2}, V(v) {
+    std::copy(edges.begin(), edges.end(), E);
+    double lb = 0, le = 0;
+    for (int k = 0; k < 3; ++k) lb = std::max(lb, norm1(*B[k] - *V[0])), le = std::max(le, norm1(E[k]));
+    tol = 16 * kUnitRoundoff * (lb + le) * le;
+    bool below_end[3], above_start[3];
+    for (int i = 0; i < 3; ++i) {
+      const double ee = E[i].squaredNorm();
+      bool before = true, beyond = true, short_of_end = true, past_start = true;
+      for (int k = 0; k < 3; ++k) {
+        const double s = (*B[k] - *V[i]).dot(E[i]);
+        before &= s < -tol, past_start &= s > tol;
+        beyond &= s > ee + tol, short_of_end &= s < ee - tol;
+      }
+      if (before || beyond) skip_edge |= 1 << i;
+      below_end[i] = short_of_end, above_start[i] = past_start;
+    }
+    for (int j = 0; j < 3; ++j)
+      if (below_end[(j + 2) % 3] || above_start[j]) skip_vertex |= 1 << j;
+  }
+
+  // The in-plane tests, for a triangle with a reliable unit normal n; ratio = diam²/(2·area).
+  void restrict_to_plane(const Vec3& n, double ratio) {
+    const double tol_q = 4 * tol * (1 + ratio);
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 out = E[i].cross(n);  // outward for the orientation of n
+      bool inner = true, outer = true;
+      for (int k = 0; k < 3; ++k) {
+        const double q = (*B[k] - *V[i]).dot(out);
+        inner &= q < -tol_q, outer &= q > tol_q;
+      }
+      if (inner) skip_edge |= 1 << i;
+      if (outer) skip_face = true;
+    }
+  }
+};
 
 }  // namespace
 
@@ -93,8 +145,15 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
   const double diam2 = std::max({e01.squaredNorm(), e02.squaredNorm(), e12.squaredNorm()});
   const Vec3 tau[3] = {w * (arc.B1 - arc.B0), 0.5 * (arc.B2 - arc.B0), w * (arc.B2 - arc.B1)};
 
+  // Feature regions (§4.1 completeness): the minimum's triangle point is on a face, an edge or a
+  // vertex whose Voronoi region holds its arc point, and the arc lies in its control triangle
+  // B0 B1 B2 (ω > 0). A feature whose region that triangle misses by more than rounding holds no
+  // minimum, so its candidates, all ≥ the minimum, are skipped; the minimum's are all kept.
+  FeatureRegions regions(arc, V, {e01, e12, v0 - v2});
+
   if (area2 > 128 * kUnitRoundoff * diam2) {
     const Vec3 n = nn / area2;
+    regions.restrict_to_plane(n, diam2 / area2);
     // Plain barycentric signs (§4.2): a misclassification next to an edge is covered by (E).
     const auto inside = [&](const Vec3& x) {
       return n.dot(e01.cross(x - v0)) >= 0 && n.dot(e12.cross(x - v1)) >= 0 &&
@@ -117,7 +176,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
 
     // (A) Crossing: roots of the height numerator H with coefficients (h0, ωh1, h2).
     const bool one_side = (h[0] > 0 && h[1] > 0 && h[2] > 0) || (h[0] < 0 && h[1] < 0 && h[2] < 0);
-    if (!one_side) {
+    if (!one_side && !regions.skip_face) {
       const double c[3] = {h[0], w * h[1], h[2]};
       const double m[3] = {abs_dot(n, d[0]), w * abs_dot(n, d[1]), abs_dot(n, d[2])};
       BernsteinRoots roots;
@@ -142,7 +201,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
     // (B) Tangent parallel to the plane with the foot inside T. On one side of the plane every
     // height is a convex combination of h0, h1, h2, so min|h_k| bounds these candidates.
     const double hmin = std::min({std::abs(h[0]), std::abs(h[1]), std::abs(h[2])});
-    if (!(one_side && hmin > best.d)) {
+    if (!(one_side && hmin > best.d) && !regions.skip_face) {
       const double c[3] = {n.dot(tau[0]), n.dot(tau[1]), n.dot(tau[2])};
       const double m[3] = {abs_dot(n, tau[0]), abs_dot(n, tau[1]), abs_dot(n, tau[2])};
       BernsteinRoots roots;
@@ -156,7 +215,9 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
   }
 
   // (D) Triangle vertices against the arc (interior and ends), §2 formula.
-  for (const Vec3* v : V) {
+  for (int j = 0; j < 3; ++j) {
+    const Vec3* v = V[j];
+    if (regions.skip_vertex >> j & 1) continue;
     if (cannot_improve((*v - M).norm(), rho, best.d)) continue;
     const PointSubArcResult p = distance_point_subarc(*v, arc);
     if (p.distance < best.d) best.offer(p.distance, lambda_of_sigma(arc, p.sigma), p.on_arc, *v);
@@ -171,6 +232,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
     const Vec3 e = b - a;
     const double ee = e.squaredNorm();
     if (!(ee > 0)) continue;  // a point edge is a vertex, covered by (D)
+    if (regions.skip_edge >> i & 1) continue;
     if (cannot_improve(distance_point_segment(M, a, b), rho, best.d)) continue;
     const Vec3 P[3] = {arc.B0 - a, arc.B1 - a, arc.B2 - a};
     const auto project = [&](const Vec3& v) { return Vec3(v - (e.dot(v) / ee) * e); };
