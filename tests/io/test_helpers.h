@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers for the I/O tests: scratch files and expecting an InputError with a message.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -10,16 +11,25 @@
 
 namespace cdecom::testing {
 
-// A scratch folder per test binary, removed at exit.
+// A scratch folder per test process, removed at exit. CTest runs a binary's tests as separate
+// processes side by side (-j), so the folder is keyed by the process id: a folder per binary
+// let two tests' run_command() outputs (cmd.out, cmd.err) overwrite each other.
 inline std::filesystem::path scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() /
-             ("cdecom-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-              std::to_string(std::hash<std::string>{}(::testing::UnitTest::GetInstance()->original_working_dir())));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Folder {
+    std::filesystem::path path;
+    Folder()
+        : path(std::filesystem::temp_directory_path() /
+               ("cdecom-test-" + std::to_string(::getpid()) + "-" +
+                std::to_string(std::hash<std::string>{}(::testing::UnitTest::GetInstance()->original_working_dir())))) {
+      std::filesystem::create_directories(path);
+    }
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Folder dir;
+  return dir.path;
 }
 
 inline std::string write_file(const std::string& name, const std::string& content) {
