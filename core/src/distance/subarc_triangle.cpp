@@ -9,13 +9,11 @@
 #include <limits>
 #include <initializer_list>
 
-#include "cdecom/distance/point_subarc.h"
-#include "cdecom/distance/point_triangle.h"
 #include "cdecom/distance/segment_triangle.h"
 #include "cdecom/kinematics/stable_functions.h"
 #include "cdecom/math/bernstein_roots.h"
 #include "subarc_point.h"
-#include "triangle_normal.h"
+#include "triangle_closest.h"
 
 namespace cdecom {
 namespace {
@@ -41,9 +39,19 @@ struct Best {
   double d = std::numeric_limits<double>::infinity();
   double lambda = 0;
   Vec3 on_arc = Vec3::Zero(), on_triangle = Vec3::Zero();
+  // A vertex candidate's λ needs σ (an atan) and λ(σ) (two tans): taken only if it is the answer.
+  bool vertex_pending = false;
+  detail::NearestOnSubArc vertex;
 
   void offer(double dist, double lam, const Vec3& x, const Vec3& y) {
-    if (dist < d) d = dist, lambda = lam, on_arc = x, on_triangle = y;
+    if (dist < d) d = dist, lambda = lam, on_arc = x, on_triangle = y, vertex_pending = false;
+  }
+  void offer_vertex(const detail::NearestOnSubArc& n, const Vec3& v) {
+    if (n.distance < d) d = n.distance, on_arc = n.on_arc, on_triangle = v, vertex = n, vertex_pending = true;
+  }
+  double lambda_of(const SubArc& arc) const {
+    if (!vertex_pending) return lambda;
+    return lambda_of_sigma(arc, vertex.interior ? detail::sigma_on_circle(vertex.q, arc) : vertex.end_sigma);
   }
 };
 
@@ -122,7 +130,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
   const auto result = [&]() {
     SubArcTriangleResult r;
     r.distance = best.d <= upper ? best.d : std::numeric_limits<double>::infinity();
-    r.lambda = best.lambda;
+    r.lambda = best.lambda_of(arc);
     r.on_arc = best.on_arc;
     r.on_triangle = best.on_triangle;
     return r;
@@ -130,19 +138,19 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
   const auto decided = [&]() { return first_below && best.d <= upper; };
 
   // (C) Arc endpoints against the triangle (point–segment for zero-area triangles, §4.3).
+  const detail::ClosestPointSetup tri(v0, v1, v2);
   {
-    const Vec3 q0 = closest_point_triangle(arc.B0, v0, v1, v2);
+    const Vec3 q0 = tri.closest(arc.B0);
     best.offer((arc.B0 - q0).norm(), 0.0, arc.B0, q0);
-    const Vec3 q2 = closest_point_triangle(arc.B2, v0, v1, v2);
+    const Vec3 q2 = tri.closest(arc.B2);
     best.offer((arc.B2 - q2).norm(), 1.0, arc.B2, q2);
   }
   if (decided()) return result();
 
   // Triangle plane; zero-area triangles (area < 64u·diam², §4.3) skip (A) and (B).
-  const Vec3 e01 = v1 - v0, e02 = v2 - v0, e12 = v2 - v1;
-  const Vec3 nn = detail::stable_triangle_normal(v0, v1, v2);
-  const double area2 = nn.norm();
-  const double diam2 = std::max({e01.squaredNorm(), e02.squaredNorm(), e12.squaredNorm()});
+  const Vec3 &e01 = tri.ab, &e12 = tri.bc, &nn = tri.n;
+  const double area2 = std::sqrt(tri.nn);
+  const double diam2 = tri.diam2;
   const Vec3 tau[3] = {w * (arc.B1 - arc.B0), 0.5 * (arc.B2 - arc.B0), w * (arc.B2 - arc.B1)};
 
   // Feature regions (§4.1 completeness): the minimum's triangle point is on a face, an edge or a
@@ -219,8 +227,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
     const Vec3* v = V[j];
     if (regions.skip_vertex >> j & 1) continue;
     if (cannot_improve((*v - M).norm(), rho, best.d)) continue;
-    const PointSubArcResult p = distance_point_subarc(*v, arc);
-    if (p.distance < best.d) best.offer(p.distance, lambda_of_sigma(arc, p.sigma), p.on_arc, *v);
+    best.offer_vertex(detail::nearest_on_subarc(*v, arc), *v);
     if (decided()) return result();
   }
 
