@@ -168,7 +168,7 @@ constexpr unsigned kAllPieces = (1u << kPieces) - 1;
 // against the box, its chord capsule against the plane and the edge lines, then against the
 // triangle (off by at most the sagitta, §4.5 "split further for the bounding volumes only").
 // Rounding in the axis tests is ~1e-16 of the coordinates, far below the radii's slack (PieceShape).
-bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound, unsigned pieces = kAllPieces) {
+bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound, unsigned pieces) {
   const Sphere& whole = arm.arc_spheres[a];
   const double reach = bound + whole.radius;
   if (squared_distance_point_box(whole.centre, t.lo, t.hi) >= reach * reach) return false;
@@ -266,7 +266,9 @@ void offer_tube(Best& best, double d, double w, const Vec3& pa, const Vec3& pt, 
 }
 
 // Clearance between section s and triangle t, offered to `best` (§4.4 "Flat clearance"); with
-// cull, pruned by the section's circle and the sub-arcs' bounds against best + w.
+// cull, pruned by the section's circle against best + w. The sub-arcs' sphere and piece bounds
+// (arc_may_beat) are left to the boolean query: here most pairs past the circle improve the best,
+// and the bounds cost more than the kernel calls they spared (distance −10 % in time, teapot).
 void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps, bool cull, Best& best) {
   const PreparedArm::SectionData& s = arm.sections[si];
   // Beyond best + w from the circle, the tube is beyond best, and so are the end discs (each
@@ -277,7 +279,6 @@ void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps,
     const SubArc& arc = arm.arcs[a];
     const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
     if (side == WedgeSide::outside) continue;
-    if (cull && !arc_may_beat(arm, a, t, best.clearance + s.w)) continue;
     Vec3 pa, pt;
     // Only d with max(0, d − w) < best.clearance can be offered; the cut sits a little above
     // best + w (10⁻¹⁴ relative, far above the sum's rounding) so that rounding never hides one.
