@@ -266,9 +266,12 @@ void offer_tube(Best& best, double d, double w, const Vec3& pa, const Vec3& pt, 
 }
 
 // Clearance between section s and triangle t, offered to `best` (§4.4 "Flat clearance"); with
-// cull, pruned by the section's circle against best + w. The sub-arcs' sphere and piece bounds
-// (arc_may_beat) are left to the boolean query: here most pairs past the circle improve the best,
-// and the bounds cost more than the kernel calls they spared (distance −10 % in time, teapot).
+// cull, pruned by the section's circle against best + w, and once the query has given the kernel
+// kBoundsAfterPairs pairs, by the sub-arcs' sphere and piece bounds (arc_may_beat) too. A typical
+// query gives it about 6 pairs, most of which improve the best: there the bounds rejected few and
+// cost more time than they spared (teapot distance median 10.9 → 9.8 µs without them). A query
+// past 16 lies among many near triangles, where the bounds pay (69k bunny mean 34.9 → 31.6 µs).
+constexpr int kBoundsAfterPairs = 16;
 void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps, bool cull, Best& best) {
   const PreparedArm::SectionData& s = arm.sections[si];
   // Beyond best + w from the circle, the tube is beyond best, and so are the end discs (each
@@ -279,6 +282,9 @@ void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps,
     const SubArc& arc = arm.arcs[a];
     const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
     if (side == WedgeSide::outside) continue;
+    if (cull && best.kernel_pairs >= kBoundsAfterPairs && !arc_may_beat(arm, a, t, best.clearance + s.w, kAllPieces))
+      continue;
+    ++best.kernel_pairs;
     Vec3 pa, pt;
     // Only d with max(0, d − w) < best.clearance can be offered; the cut sits a little above
     // best + w (10⁻¹⁴ relative, far above the sum's rounding) so that rounding never hides one.

@@ -11,6 +11,7 @@ struct SurfaceBest {
   double clearance = std::numeric_limits<double>::infinity();
   int section = -1, triangle = -1;
   Vec3 on_arm = Vec3::Zero(), on_object = Vec3::Zero();
+  int kernel_pairs = 0;  // (sub-arc, triangle) pairs given to the kernel so far
 };
 
 // Smallest (section, triangle) clearance below `start` (kept at `start`, section −1, when none is):
