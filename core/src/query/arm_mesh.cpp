@@ -272,6 +272,7 @@ void offer_tube(Best& best, double d, double w, const Vec3& pa, const Vec3& pt, 
 // cost more time than they spared (teapot distance median 10.9 → 9.8 µs without them). A query
 // past 16 lies among many near triangles, where the bounds pay (69k bunny mean 34.9 → 31.6 µs).
 constexpr int kBoundsAfterPairs = 16;
+constexpr int kSpheresAfterNodes = 64;  // see surface_search
 void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps, bool cull, Best& best) {
   const PreparedArm::SectionData& s = arm.sections[si];
   // Beyond best + w from the circle, the tube is beyond best, and so are the end discs (each
@@ -315,10 +316,11 @@ void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps,
 }
 
 // Lower bound on the clearance of the node box against the whole arm (§4.5): per section the
-// largest of the backbone-AABB bound, the circle bound (arc_circle.h) and the sub-arc spheres'
-// bound, minimised over sections. The piece spheres are left to the triangles: with the circle,
-// tightening node bounds by them cost more than it saved (callgrind, every benchmark scene).
-double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, double best) {
+// largest of the backbone-AABB bound, the circle bound (arc_circle.h) and, with_spheres, the
+// sub-arc spheres' bound, minimised over sections. The piece spheres are left to the triangles:
+// with the circle, tightening node bounds by them cost more than it saved (callgrind, every
+// benchmark scene).
+double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, double best, bool with_spheres) {
   double lb = kInf;
   for (const PreparedArm::SectionData& s : arm.sections) {
     // Squared comparisons first: most sections and sub-arcs are dismissed without a sqrt.
@@ -331,7 +333,7 @@ double node_lower_bound(const PreparedArm& arm, const Vec3& lo, const Vec3& hi, 
     // The section's bound is the largest of the three: once the spheres' falls to the other two,
     // no further sub-arc can change it.
     const double floor = std::max(std::sqrt(box2), lb_circle);
-    double lb_sph = cap;  // in backbone units; values ≥ cap cannot lower lb
+    double lb_sph = with_spheres ? cap : floor;  // in backbone units; values ≥ cap cannot lower lb
     for (int a = s.first_arc; a < s.first_arc + s.arc_count && lb_sph > floor; ++a) {
       const Sphere& whole = arm.arc_spheres[a];
       const double ra = lb_sph + whole.radius;
@@ -500,8 +502,9 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
     };
     // The node to visit next: taken from the heap, or the nearer child of the last one when that
     // is the heap's minimum anyway (then the order is the same and two heap operations are saved).
-    std::pair<double, int> next{node_lower_bound(arm, nodes[0].lo, nodes[0].hi, kInf), 0};
+    std::pair<double, int> next{node_lower_bound(arm, nodes[0].lo, nodes[0].hi, kInf, false), 0};
     bool have_next = true;
+    int expanded = 0;
     while (running()) {
       if (!have_next) {
         if (heap.empty()) break;
@@ -514,10 +517,17 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
       if (lb >= best.clearance) break;
       const ObjectBVH::Node& node = nodes[ni];
       if (!node.leaf()) {
-        std::pair<double, int> near{node_lower_bound(arm, nodes[node.first].lo, nodes[node.first].hi, best.clearance),
-                                    node.first};
-        std::pair<double, int> far{
-            node_lower_bound(arm, nodes[node.first + 1].lo, nodes[node.first + 1].hi, best.clearance), node.first + 1};
+        // The sub-arc spheres tighten the node bounds only once the search has expanded
+        // kSpheresAfterNodes nodes. A typical query expands about 50 (teapot), and there the
+        // spheres' tests cost more time than the nodes they pruned (teapot distance median
+        // 9.9 → 9.3 µs, 69k bunny 15.5 → 14.4 µs); a query past that is among many near nodes,
+        // where they pay (without them at all, sphere-10⁶ means rose 36 %).
+        const bool spheres = ++expanded > kSpheresAfterNodes;
+        const auto bound = [&](int child) {
+          return std::pair<double, int>{
+              node_lower_bound(arm, nodes[child].lo, nodes[child].hi, best.clearance, spheres), child};
+        };
+        std::pair<double, int> near = bound(node.first), far = bound(node.first + 1);
         if (far < near) std::swap(near, far);
         if (far.first < best.clearance) push(far);
         if (near.first < best.clearance) {
