@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <initializer_list>
+#include <limits>
 
 #include "cdecom/distance/segment_triangle.h"
 #include "cdecom/kinematics/stable_functions.h"

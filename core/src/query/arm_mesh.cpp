@@ -265,14 +265,17 @@ void offer_tube(Best& best, double d, double w, const Vec3& pa, const Vec3& pt, 
   best.on_arm = c > 0 ? Vec3(pa + (w / d) * (pt - pa)) : pt;
 }
 
+// When the clearance search's costlier bounds start (section_clearance, surface_search): after
+// this many kernel pairs and node expansions of a query.
+constexpr int kBoundsAfterPairs = 16;
+constexpr int kSpheresAfterNodes = 64;
+
 // Clearance between section s and triangle t, offered to `best` (§4.4 "Flat clearance"); with
 // cull, pruned by the section's circle against best + w, and once the query has given the kernel
 // kBoundsAfterPairs pairs, by the sub-arcs' sphere and piece bounds (arc_may_beat) too. A typical
 // query gives it about 6 pairs, most of which improve the best: there the bounds rejected few and
 // cost more time than they spared (teapot distance median 10.9 → 9.8 µs without them). A query
 // past 16 lies among many near triangles, where the bounds pay (69k bunny mean 34.9 → 31.6 µs).
-constexpr int kBoundsAfterPairs = 16;
-constexpr int kSpheresAfterNodes = 64;  // see surface_search
 void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps, bool cull, Best& best) {
   const PreparedArm::SectionData& s = arm.sections[si];
   // Beyond best + w from the circle, the tube is beyond best, and so are the end discs (each
