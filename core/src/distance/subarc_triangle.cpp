@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <limits>
 
 #include "cdecom/distance/segment_triangle.h"
@@ -69,13 +68,13 @@ struct FeatureRegions {
   int skip_edge = 0, skip_vertex = 0;  // bit i: edge i, vertex i
   bool skip_face = false;
   const Vec3* B[3];
-  const Vec3* const* V;
+  const Vec3* V[3];
   Vec3 E[3];
   double tol;
 
-  FeatureRegions(const SubArc& arc, const Vec3* const* v, std::initializer_list<Vec3> edges)
-      : B{&arc.B0, &arc.B1, &arc.B2}, V(v) {
-    std::copy(edges.begin(), edges.end(), E);
+  // The triangle's corners and edges are the closest-point set-up's (ca = −ac, exactly).
+  FeatureRegions(const SubArc& arc, const detail::ClosestPointSetup& tri)
+      : B{&arc.B0, &arc.B1, &arc.B2}, V{&tri.a, &tri.b, &tri.c}, E{tri.ab, tri.bc, -tri.ac} {
     double lb = 0, le = 0;
     for (int k = 0; k < 3; ++k) lb = std::max(lb, norm1(*B[k] - *V[0])), le = std::max(le, norm1(E[k]));
     tol = 16 * kUnitRoundoff * (lb + le) * le;
@@ -157,7 +156,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
   // vertex whose Voronoi region holds its arc point, and the arc lies in its control triangle
   // B0 B1 B2 (ω > 0). A feature whose region that triangle misses by more than rounding holds no
   // minimum, so its candidates, all ≥ the minimum, are skipped; the minimum's are all kept.
-  FeatureRegions regions(arc, V, {e01, e12, v0 - v2});
+  FeatureRegions regions(arc, tri);
 
   if (area2 > 128 * kUnitRoundoff * diam2) {
     const Vec3 n = nn / area2;

@@ -37,7 +37,8 @@ struct ClosestPointSetup {
 
   Vec3 closest(const Vec3& p) const {
     if (degenerate) {
-      const Vec3 q[3] = {closest_point_segment(p, a, b), closest_point_segment(p, a, c), closest_point_segment(p, b, c)};
+      const Vec3 q[3] = {closest_point_segment(p, a, b), closest_point_segment(p, a, c),
+                         closest_point_segment(p, b, c)};
       int best = 0;
       double best_d2 = (p - q[0]).squaredNorm();
       for (int k = 1; k < 3; ++k) {

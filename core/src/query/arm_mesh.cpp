@@ -229,8 +229,9 @@ double clipped_distance(const SubArc& arc, const Vec3* v, WedgeSide side, double
 }
 
 // Does section s meet triangle t (backbone within w + ε, §4.4)? Sub-arcs [a0, a1) of it, and with
-// cull the section's circle first (arc_circle.h), then only the pieces in `near` (bit kPieces·(a − a0) + k: piece k of sub-arc a), culled against
-// cut = nextafter(w + ε, +∞) (computed once per section by the caller).
+// cull the section's circle first (arc_circle.h), then only the pieces in `near` (bit
+// kPieces·(a − a0) + k: piece k of sub-arc a), culled against cut = nextafter(w + ε, +∞)
+// (computed once per section by the caller).
 bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s, const Tri& t, double eps,
                       bool cull, int a0, int a1, std::uint64_t near, double cut) {
   if (cull && circle_beyond_triangle(s.circle, t.v, t.ax, cut)) return false;  // before any sub-arc
@@ -547,7 +548,8 @@ SurfaceBest surface_search(const PreparedArm& arm, const ExactObject& object, co
         for (int si = 0; si < nsec; ++si) {
           const auto& s = arm.sections[si];
           const double reach = best.clearance + s.w;  // backbone distances ≥ reach cannot improve
-          if (squared_distance_box_box(t.lo, t.hi, s.backbone_box.min(), s.backbone_box.max()) >= reach * reach) continue;
+          if (squared_distance_box_box(t.lo, t.hi, s.backbone_box.min(), s.backbone_box.max()) >= reach * reach)
+            continue;
           section_clearance(arm, si, t, eps, true, best);
         }
       }
