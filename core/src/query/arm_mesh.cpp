@@ -162,18 +162,34 @@ inline bool beyond_an_edge(const Tri& t, const Vec3& p, double cut) {
 
 constexpr unsigned kAllPieces = (1u << kPieces) - 1;
 
-// Can sub-arc a come closer than `bound` to the triangle (backbone distance)? False only when
+// What the culling bounds say of sub-arc a against a triangle: farther than the bound, maybe
+// nearer, or certainly within a given distance (ArcReach below).
+enum class Reach { beyond, maybe, within };
+
+// Can sub-arc a come closer than `bound` to the triangle (backbone distance)? `beyond` only when
 // certain, from lower bounds in increasing cost: the sub-arc sphere against the triangle's box,
 // plane and edge lines, then each piece in `pieces` (bit k: piece k of the sub-arc): its sphere
 // against the box, its chord capsule against the plane and the edge lines, then against the
 // triangle (off by at most the sagitta, §4.5 "split further for the bounding volumes only").
 // Rounding in the axis tests is ~1e-16 of the coordinates, far below the radii's slack (PieceShape).
-bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound, unsigned pieces) {
+//
+// `within` when the first piece found nearer also proves dist(Γ, T ∩ W) ≤ `within` (ArcWithin):
+// every chord point lies within the sagitta of the arc, so the triangle point q nearest the chord
+// is within d + sagitta of Γ (d the chord–triangle distance); with flat caps q must also lie in
+// the sub-arc's wedge W, which it does when d + margin stays below both chord ends' heights over
+// W's two planes (heights are affine along the chord; W is their half-spaces' intersection, bend
+// ≤ π/2). A boolean query then skips the wedge clipping and the kernel.
+struct ArcWithin {
+  double distance = -kInf;  // -inf: never certain (the clearance search)
+  bool flat = false;
+  double margin = 0;  // above the rounding of the heights and of d (the contact tolerance)
+};
+Reach arc_reach(const PreparedArm& arm, int a, const Tri& t, double bound, unsigned pieces, const ArcWithin& within) {
   const Sphere& whole = arm.arc_spheres[a];
   const double reach = bound + whole.radius;
-  if (squared_distance_point_box(whole.centre, t.lo, t.hi) >= reach * reach) return false;
-  if (plane_distance(t, whole.centre) >= reach) return false;
-  if (beyond_an_edge(t, whole.centre, reach)) return false;
+  if (squared_distance_point_box(whole.centre, t.lo, t.hi) >= reach * reach) return Reach::beyond;
+  if (plane_distance(t, whole.centre) >= reach) return Reach::beyond;
+  if (beyond_an_edge(t, whole.centre, reach)) return Reach::beyond;
   const PreparedArm::PieceSpheres& ps = arm.pieces[a];
   double d2[kPieces];
   detail::piece_box_squared_distances(ps, t.lo, t.hi, pieces, d2);
@@ -192,9 +208,16 @@ bool arc_may_beat(const PreparedArm& arm, int a, const Tri& t, double bound, uns
       beyond = std::min(m.dot(c.a - t.v[e]), m.dot(c.b - t.v[e])) - c.radius >= bound;
     }
     if (beyond) continue;
-    if (distance_segment_triangle(c.a, c.b, t.v, t.ax, ha, hb) - c.radius < bound) return true;
+    const double d = distance_segment_triangle(c.a, c.b, t.v, t.ax, ha, hb);
+    if (d - c.radius >= bound) continue;
+    if (!(d + c.radius <= within.distance)) return Reach::maybe;
+    if (!within.flat) return Reach::within;
+    const SubArc& arc = arm.arcs[a];
+    const double h = std::min({(c.a - arc.B0).dot(arc.t0), (c.b - arc.B0).dot(arc.t0), (arc.B2 - c.a).dot(arc.t1),
+                               (arc.B2 - c.b).dot(arc.t1)});
+    return d + within.margin <= h ? Reach::within : Reach::maybe;
   }
-  return false;
+  return Reach::beyond;
 }
 
 // dist(Γ, T ∩ W) for sub-arc `arc` (§4.4), +inf when T misses the wedge; closest pair out. Only
@@ -243,7 +266,11 @@ bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s,
     const SubArc& arc = arm.arcs[a];
     // The culling bounds first: against w + ε they dismiss most pairs for less than the wedge test
     // costs (the clearance search, whose bound starts at +∞, keeps the wedge test first).
-    if (cull && !arc_may_beat(arm, a, t, cut, pieces)) continue;
+    if (cull) {
+      const Reach r = arc_reach(arm, a, t, cut, pieces, {s.w, flat, eps});
+      if (r == Reach::beyond) continue;
+      if (r == Reach::within) return true;
+    }
     const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
     if (side == WedgeSide::outside) continue;
     Vec3 pa, pt;
@@ -273,7 +300,7 @@ constexpr int kSpheresAfterNodes = 64;
 
 // Clearance between section s and triangle t, offered to `best` (§4.4 "Flat clearance"); with
 // cull, pruned by the section's circle against best + w, and once the query has given the kernel
-// kBoundsAfterPairs pairs, by the sub-arcs' sphere and piece bounds (arc_may_beat) too. A typical
+// kBoundsAfterPairs pairs, by the sub-arcs' sphere and piece bounds (arc_reach) too. A typical
 // query gives it about 6 pairs, most of which improve the best: there the bounds rejected few and
 // cost more time than they spared (teapot distance median 10.9 → 9.8 µs without them). A query
 // past 16 lies among many near triangles, where the bounds pay (69k bunny mean 34.9 → 31.6 µs).
@@ -287,7 +314,8 @@ void section_clearance(const PreparedArm& arm, int si, const Tri& t, double eps,
     const SubArc& arc = arm.arcs[a];
     const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
     if (side == WedgeSide::outside) continue;
-    if (cull && best.kernel_pairs >= kBoundsAfterPairs && !arc_may_beat(arm, a, t, best.clearance + s.w, kAllPieces))
+    if (cull && best.kernel_pairs >= kBoundsAfterPairs &&
+        arc_reach(arm, a, t, best.clearance + s.w, kAllPieces, {}) == Reach::beyond)
       continue;
     ++best.kernel_pairs;
     Vec3 pa, pt;
