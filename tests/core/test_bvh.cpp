@@ -76,7 +76,8 @@ TEST(ObjectBVH, StructureCoversEveryTriangleOnceWithNestedBoxes) {
     }
     for (int s : seen) EXPECT_EQ(s, 1);
     EXPECT_EQ(nodes.size(), 2 * leaves - 1);
-    EXPECT_LE(bvh.depth(), static_cast<int>(std::ceil(std::log2(m.triangles.size()))) + 1);
+    // A sphere's triangles are spread evenly: the area splits stay within a few levels of balance.
+    EXPECT_LE(bvh.depth(), static_cast<int>(std::ceil(std::log2(m.triangles.size()))) + 3);
     EXPECT_GT(bvh.bytes(), m.triangles.size() * 3 * sizeof(Vec3));
     // Corners (72 bytes), culling axes (96), nodes and indices: about 200 bytes per triangle.
     EXPECT_LT(bvh.bytes(), m.triangles.size() * 300);
@@ -98,6 +99,36 @@ TEST(ObjectBVH, StructureCoversEveryTriangleOnceWithNestedBoxes) {
     }
   }
   EXPECT_TRUE(ObjectBVH(TriangleMesh{}).empty());
+}
+
+// Surface-area splits can peel a few triangles at a time; below depth 32 the build falls back to
+// median splits, so the traversals' fixed stacks (128 entries) always suffice.
+TEST(ObjectBVH, DepthStaysBoundedWhereSurfaceAreaSplitsUnbalance) {
+  const auto tiny_triangle = [](TriangleMesh& m, const Vec3& p, double size) {
+    const int base = static_cast<int>(m.vertices.size());
+    m.vertices.push_back(p);
+    m.vertices.push_back(p + Vec3(size, 0, 0));
+    m.vertices.push_back(p + Vec3(0, size, 0));
+    m.triangles.push_back({base, base + 1, base + 2});
+  };
+  // Triangles at x = 2^k: every area split takes the far one alone.
+  TriangleMesh spread;
+  for (int k = 0; k < 600; ++k) tiny_triangle(spread, Vec3(std::ldexp(1.0, k % 300) * (k < 300 ? 1 : -1), 0, 0), 1e-3);
+  // One triangle repeated: every centroid in one bin, so only median splits.
+  TriangleMesh same;
+  for (int k = 0; k < 1000; ++k) tiny_triangle(same, Vec3(0.5, 0.25, 0), 0.1);
+  for (const TriangleMesh* m : {&spread, &same}) {
+    const ObjectBVH bvh(*m);
+    const int log_n = static_cast<int>(std::ceil(std::log2(m->triangles.size())));
+    EXPECT_LE(bvh.depth(), 32 + log_n + 1);
+    std::vector<int> seen(m->triangles.size(), 0);
+    for (const auto& nd : bvh.nodes())
+      if (nd.leaf())
+        for (int k = nd.first; k < nd.first + nd.count; ++k) ++seen[static_cast<std::size_t>(bvh.original_index(static_cast<std::size_t>(k)))];
+    for (int s : seen) EXPECT_EQ(s, 1);
+  }
+  EXPECT_GT(ObjectBVH(spread).depth(), 32);  // the area splits did unbalance it: the bound was needed
+  EXPECT_LE(ObjectBVH(same).depth(), static_cast<int>(std::ceil(std::log2(1000))) + 1);
 }
 
 TEST(ArmBounds, TubeBoxIsTightAndSpheresEnclosePieces) {

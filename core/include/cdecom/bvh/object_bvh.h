@@ -21,7 +21,8 @@ class ObjectBVH {
   };
 
   ObjectBVH() = default;
-  // Median split of the centroids on the longest axis; leaves hold at most leaf_size triangles.
+  // Binned surface-area (SAH) splits of the centroids, median splits where those fail or below
+  // depth 32; leaves hold at most leaf_size triangles.
   // Deterministic. An empty mesh gives an empty tree.
   explicit ObjectBVH(const TriangleMesh& mesh, int leaf_size = 4);
 
