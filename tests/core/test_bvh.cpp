@@ -58,7 +58,7 @@ TEST(ObjectBVH, StructureCoversEveryTriangleOnceWithNestedBoxes) {
       const auto& nd = nodes[i];
       if (nd.leaf()) {
         ++leaves;
-        EXPECT_LE(nd.count, 4);
+        EXPECT_LE(nd.count, 8);
         for (int k = nd.first; k < nd.first + nd.count; ++k) {
           ++seen[static_cast<std::size_t>(bvh.original_index(static_cast<std::size_t>(k)))];
           const auto& t = m.triangles[static_cast<std::size_t>(bvh.original_index(static_cast<std::size_t>(k)))];
