@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/QR>
+
 #include "cdecom/kinematics/forward.h"
 #include "cdecom/kinematics/stable_functions.h"
 #include "cdecom/kinematics/subarc.h"
@@ -84,6 +86,33 @@ TEST(ForwardKinematics, TipFrameEqualsBackbonePointAndTangent) {
       }
     }
   }
+}
+
+// §1 "Chain": every start frame is orthonormal to rounding, over a long chain and from a base
+// whose rotation is off by a shear and a scale (the frame is then the Q of base·Rz(φ) = QR).
+TEST(ForwardKinematics, StartFramesStayOrthonormal) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> k(-8, 8), s(0.05, 0.6), phi(-kPi, kPi);
+  Arm chain;
+  for (int i = 0; i < 300; ++i) chain.sections.push_back({k(rng), s(rng), phi(rng), .02});
+  Arm sloppy = arm_of({{2, 0.3, 0.4, .02}, {-3, 0.2, 1.1, .02}});
+  for (double off : {1e-9, 1e-6, 1e-3, 0.2}) {
+    sloppy.base.linear() = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+    sloppy.base.linear() *= (Mat3() << 1 + off, off, 0, 0, 1 - off, off, 0, 0, 1).finished();
+    const Mat3 F0 = sloppy.base.linear() * Eigen::AngleAxisd(0.4, Vec3::UnitZ()).toRotationMatrix();
+    const ArmFrames f = forward_kinematics(sloppy);
+    Eigen::HouseholderQR<Mat3> qr(F0);
+    Mat3 Q = qr.householderQ();
+    const Mat3 R = qr.matrixQR().triangularView<Eigen::Upper>();
+    for (int c = 0; c < 3; ++c)
+      if (R(c, c) < 0) Q.col(c) = -Q.col(c);
+    EXPECT_NEAR((f.start[0].linear() - Q).cwiseAbs().maxCoeff(), 0, 1e-15) << off;
+    for (const Frame& F : f.start)
+      EXPECT_NEAR((F.linear().transpose() * F.linear() - Mat3::Identity()).cwiseAbs().maxCoeff(), 0, 1e-15) << off;
+  }
+  const ArmFrames f = forward_kinematics(chain);
+  for (const Frame& F : f.start)
+    EXPECT_NEAR((F.linear().transpose() * F.linear() - Mat3::Identity()).cwiseAbs().maxCoeff(), 0, 1e-15);
 }
 
 TEST(SubArc, BezierLiesOnTheArcAndSplitsAtMostQuarterTurns) {

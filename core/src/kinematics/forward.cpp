@@ -8,36 +8,55 @@ namespace cdecom {
 
 namespace {
 
-// arc_offset given sin θ, θ = κσ, already computed (the same value).
-Vec3 arc_offset_from(double kappa, double sigma, double sin_theta) {
-  const double theta = kappa * sigma;
-  // (cos θ − 1)/κ = −σ sin(θ/2) sinc(θ/2): the 1 − cos cancellation removed (§1). sin(θ/2) is
-  // evaluated once and shared with the sinc (the same value sinc(θ/2) would compute).
-  const double h = 0.5 * theta, sh = std::sin(h);
-  const double X = -sigma * sh * sinc_from(h, sh);
-  const double Z = sigma * sinc_from(theta, sin_theta);
-  return {X, 0.0, Z};
+// The turn by θ = κσ from one sine-cosine pair of θ/2: sin θ = 2 sin(θ/2) cos(θ/2) and
+// cos θ = (cos(θ/2) − sin(θ/2))(cos(θ/2) + sin(θ/2)), a few ulp from libm's (absolute), and the
+// offset (X, 0, Z) reusing sin(θ/2) and sin θ: (cos θ − 1)/κ = −σ sin(θ/2) sinc(θ/2), the 1 − cos
+// cancellation removed (§1). One libm call where sin θ, cos θ and sin(θ/2) took two.
+struct Turn {
+  double c, s;
+  Vec3 offset;
+};
+Turn turn(double kappa, double sigma) {
+  const double theta = kappa * sigma, h = 0.5 * theta, sh = std::sin(h), ch = std::cos(h);
+  Turn t;
+  t.s = 2 * sh * ch;
+  t.c = (ch - sh) * (ch + sh);
+  t.offset = {-sigma * sh * sinc_from(h, sh), 0.0, sigma * sinc_from(theta, t.s)};
+  return t;
+}
+
+// v/|v| for the Gram–Schmidt columns. Within 1e-8 of unit length (every frame but a sloppy base)
+// one Newton step for 1/√(|v|²), 1.5 − |v|²/2, is off by 3ε²/8 < 4e-17 (ε = |v|² − 1): rounding
+// level, without the sqrt and the division, which sit on the chain's critical path.
+template <class Column>
+void normalize_near_unit(Column&& v) {
+  const double n2 = v.squaredNorm();
+  if (std::abs(n2 - 1) < 1e-8)
+    v *= 1.5 - 0.5 * n2;
+  else
+    v /= std::sqrt(n2);
 }
 
 }  // namespace
 
-Vec3 arc_offset(double kappa, double sigma) { return arc_offset_from(kappa, sigma, std::sin(kappa * sigma)); }
+Vec3 arc_offset(double kappa, double sigma) { return turn(kappa, sigma).offset; }
 
 Frame arc_transform(double kappa, double sigma) {
-  const double theta = kappa * sigma;
-  const double c = std::cos(theta), s = std::sin(theta);
+  const Turn t = turn(kappa, sigma);
+  const double c = t.c, s = t.s;
   Frame A = Frame::Identity();
   // R_y(−θ): the tangent turns from z toward −x for κ > 0.
   A.linear() << c, 0.0, -s,  //
       0.0, 1.0, 0.0,         //
       s, 0.0, c;
-  A.translation() = arc_offset_from(kappa, sigma, s);
+  A.translation() = t.offset;
   return A;
 }
 
 Frame frame_along_arc(const Frame& F, double kappa, double sigma) {
-  const double theta = kappa * sigma, c = std::cos(theta), s = std::sin(theta);
-  const Vec3 off = arc_offset_from(kappa, sigma, s);  // one sine of θ for the turn and the offset
+  const Turn t = turn(kappa, sigma);
+  const double c = t.c, s = t.s;
+  const Vec3& off = t.offset;
   const Vec3 x = F.linear().col(0), z = F.linear().col(2);
   Frame G;
   G.linear().col(0) = c * x + s * z;
@@ -77,12 +96,12 @@ void forward_kinematics(const Arm& arm, ArmFrames& frames) {
     // positive, which is unique, by modified Gram–Schmidt (a Householder QR gives the same Q up to
     // rounding at a tenth of the cost; F is orthonormal to rounding, so nothing is ill-conditioned).
     Mat3 Q = F.linear();
-    Q.col(0).normalize();
+    normalize_near_unit(Q.col(0));
     Q.col(1) -= Q.col(0).dot(Q.col(1)) * Q.col(0);
-    Q.col(1).normalize();
+    normalize_near_unit(Q.col(1));
     Q.col(2) -= Q.col(0).dot(Q.col(2)) * Q.col(0);
     Q.col(2) -= Q.col(1).dot(Q.col(2)) * Q.col(1);
-    Q.col(2).normalize();
+    normalize_near_unit(Q.col(2));
     F.linear() = Q;
     frames.start.push_back(F);
     G = frame_along_arc(F, sec.kappa, sec.s);
