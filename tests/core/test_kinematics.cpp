@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <Eigen/QR>
 
@@ -113,6 +114,28 @@ TEST(ForwardKinematics, StartFramesStayOrthonormal) {
   const ArmFrames f = forward_kinematics(chain);
   for (const Frame& F : f.start)
     EXPECT_NEAR((F.linear().transpose() * F.linear() - Mat3::Identity()).cwiseAbs().maxCoeff(), 0, 1e-15);
+}
+
+// prepare_arm chains sections through append_subarcs' tips: they must be forward_kinematics'
+// frames bit for bit, so that every query sees one arm.
+TEST(SubArc, AppendReturnsTheForwardKinematicsTipExactly) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> k(-30, 30), s(0.05, 0.6), phi(-kPi, kPi);
+  for (int trial = 0; trial < 300; ++trial) {
+    Arm arm = arm_of({{k(rng), s(rng), phi(rng), .02}, {trial % 7 == 0 ? 0.0 : k(rng), s(rng), phi(rng), .02}});
+    arm.base = Frame(Eigen::AngleAxisd(phi(rng), Vec3(3, -1, 2).normalized()));
+    arm.base.translation() = Vec3(0.5, 0.1, -0.2);
+    const ArmFrames f = forward_kinematics(arm);
+    Frame tip = arm.base;
+    std::vector<SubArc> arcs;
+    for (std::size_t i = 0; i < arm.sections.size(); ++i) {
+      const Frame start = section_start_frame(tip, arm.sections[i].phi);
+      EXPECT_TRUE(start.matrix() == f.start[i].matrix()) << trial;
+      tip = append_subarcs(start, arm.sections[i], static_cast<int>(i), arcs);
+      EXPECT_TRUE(tip.matrix() == f.tip[i].matrix()) << trial;
+      EXPECT_TRUE(arcs.back().B2 == f.tip[i].translation()) << trial;
+    }
+  }
 }
 
 TEST(SubArc, BezierLiesOnTheArcAndSplitsAtMostQuarterTurns) {

@@ -26,11 +26,14 @@ namespace {
 struct SubArcShape {
   double b1 = 0, omega = 1;
 };
-SubArcShape subarc_shape(double kappa, double len) {
-  const double half = 0.5 * kappa * len;  // θℓ/2, |θℓ/2| ≤ π/4
-  // tanc = sinc/cos from one sine-cosine pair (to a few ulp of tan(t)/t; cos ≥ 1/√2 here).
-  const double sh = std::sin(half), ch = std::cos(half);
+// From sin and cos of θℓ/2 (|θℓ/2| ≤ π/4): tanc = sinc/cos (to a few ulp of tan(t)/t; cos ≥ 1/√2).
+SubArcShape subarc_shape(double kappa, double len, double sh, double ch) {
+  const double half = 0.5 * kappa * len;
   return {0.5 * len * (sinc_from(half, sh) / ch), ch};
+}
+SubArcShape subarc_shape(double kappa, double len) {
+  const double half = 0.5 * kappa * len;
+  return subarc_shape(kappa, len, std::sin(half), std::cos(half));
 }
 
 SubArc subarc_between(const Frame& f0, const Frame& f1, double kappa, double len, int j, const SubArcShape& shape) {
@@ -55,15 +58,19 @@ SubArc make_subarc(const Frame& F, double kappa, double len, int j) {
                         subarc_shape(kappa, len));
 }
 
-void append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out,
-                    const Frame* tip) {
+Frame append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out) {
   const int m = subarc_count(sec.kappa, sec.s);
   const double len = sec.s / m;
-  const SubArcShape shape = subarc_shape(sec.kappa, len);
+  // The first boundary's frame F·A(κ, ℓ) computes sin and cos of θℓ/2, which the shape shares
+  // (0.5κℓ is the same double either way). With one sub-arc that boundary is the tip, at σ = s = ℓ.
+  double sh, ch;
+  Frame f1 = frame_along_arc(F, sec.kappa, m == 1 ? sec.s : len, sh, ch);
+  const SubArcShape shape = subarc_shape(sec.kappa, len, sh, ch);
   // Sub-arc j's end frame is sub-arc j+1's start frame (the same product): computed once.
   Frame f0 = F;  // A(κ, 0) is the identity
   for (int j = 0; j < m; ++j) {
-    const Frame f1 = tip && j + 1 == m ? *tip : frame_along_arc(F, sec.kappa, (j + 1) * len);
+    // The last boundary at σ = s, not m·ℓ: the tip forward_kinematics has, bit for bit.
+    if (j > 0) f1 = frame_along_arc(F, sec.kappa, j + 1 == m ? sec.s : (j + 1) * len);
     SubArc a = subarc_between(f0, f1, sec.kappa, len, j, shape);
     f0 = f1;
     a.w = sec.w;
@@ -71,13 +78,14 @@ void append_subarcs(const Frame& F, const Section& sec, int section_index, std::
     a.count = m;
     out.push_back(a);
   }
+  return f0;
 }
 
 std::vector<SubArc> make_subarcs(const Arm& arm, const ArmFrames& frames) {
   std::vector<SubArc> out;
   out.reserve(arm.sections.size() * 2);
   for (std::size_t i = 0; i < arm.sections.size(); ++i)
-    append_subarcs(frames.start[i], arm.sections[i], static_cast<int>(i), out, &frames.tip[i]);
+    append_subarcs(frames.start[i], arm.sections[i], static_cast<int>(i), out);
   return out;
 }
 

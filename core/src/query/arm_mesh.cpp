@@ -52,15 +52,15 @@ void prepare_frames(const Arm& arm, CapModel caps, PreparedArm& out) {
   out.caps = caps;
   out.arcs.clear();
   out.sections.clear();
-  // Frames live in thread-local scratch: no allocation per configuration once warm.
-  thread_local ArmFrames frames;
-  forward_kinematics(arm, frames);
+  // The kinematics section by section (forward_kinematics' frames, bit for bit): each section's
+  // sub-arcs give its tip, the next one's start.
+  Frame tip = arm.base;
   double max_w = 0, length = 0;
   for (std::size_t i = 0; i < arm.sections.size(); ++i) {
     const Section& sec = arm.sections[i];
     PreparedArm::SectionData d;
     d.first_arc = static_cast<int>(out.arcs.size());
-    append_subarcs(frames.start[i], sec, static_cast<int>(i), out.arcs, &frames.tip[i]);
+    tip = append_subarcs(section_start_frame(tip, sec.phi), sec, static_cast<int>(i), out.arcs);
     d.arc_count = static_cast<int>(out.arcs.size()) - d.first_arc;
     d.w = sec.w;
     d.backbone_box.setEmpty();  // the union of the sub-arcs' exact boxes (no trigonometry)

@@ -31,11 +31,10 @@ SubArc make_subarc(const Frame& F, double kappa, double len, int j);
 // Number of sub-arcs for a section of bend |kappa*s| (at least 1).
 int subarc_count(double kappa, double s);
 
-// The sub-arcs of one section whose start frame is F (each computed directly as F·A(κ, jℓ)). With
-// `tip` (F·A(κ, s), as forward_kinematics has it) the last sub-arc ends exactly there, where the
-// next section starts, and one frame is not computed twice.
-void append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out,
-                    const Frame* tip = nullptr);
+// The sub-arcs of one section whose start frame is F (each computed directly as F·A(κ, jℓ)); returns
+// the tip frame F·A(κ, s), where the last sub-arc ends and the next section starts: bit for bit
+// frame_along_arc(F, κ, s), as forward_kinematics has it.
+Frame append_subarcs(const Frame& F, const Section& sec, int section_index, std::vector<SubArc>& out);
 
 // All sub-arcs of the arm, in section order.
 std::vector<SubArc> make_subarcs(const Arm& arm, const ArmFrames& frames);
