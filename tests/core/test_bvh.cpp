@@ -169,6 +169,33 @@ TEST(ArmBounds, TubeBoxIsTightAndSpheresEnclosePieces) {
   }
 }
 
+// prepare_arm's culling bounds hold their pieces with no tolerance: every sampled backbone point of
+// piece k lies in its sphere and in its chord capsule (bends up to a quarter turn per sub-arc, arms
+// 50 m off the origin too; the samples' own rounding is far below the radii's slack).
+TEST(ArmBounds, PreparedPieceSpheresAndCapsulesHoldTheirPieces) {
+  std::mt19937_64 rng(43);
+  constexpr int P = PreparedArm::kPiecesPerArc;
+  for (int c = 0; c < cases(400); ++c) {
+    Arm arm = random_arm(rng, 3);
+    if (c % 5 == 0) arm.base.translation() += 50 * random_unit(rng);
+    const PreparedArm prepared = prepare_arm(arm, CapModel::round);
+    ASSERT_EQ(prepared.pieces.size(), prepared.arcs.size());
+    for (std::size_t a = 0; a < prepared.arcs.size(); ++a) {
+      const SubArc& arc = prepared.arcs[a];
+      for (int k = 0; k < P; ++k) {
+        const PreparedArm::PieceSpheres& ps = prepared.pieces[a];
+        const Vec3 centre(ps.x[k], ps.y[k], ps.z[k]);
+        const Capsule& cap = prepared.capsules[a * P + static_cast<std::size_t>(k)];
+        for (int i = 0; i <= 20; ++i) {
+          const Vec3 p = backbone_point(arc.f0, arc.kappa, (k + i / 20.0) * arc.len / P);
+          EXPECT_LE((p - centre).norm(), ps.r[k]) << c << " arc " << a << " piece " << k;
+          EXPECT_LE(distance_point_segment(p, cap.a, cap.b), cap.radius) << c << " arc " << a << " piece " << k;
+        }
+      }
+    }
+  }
+}
+
 // The sub-arcs of a one-section arm across the bend range: straight, tiny (1e-9), quarter-turn
 // and moderate bends, every 7th case far off (50 m: absolute slacks must hold there too).
 std::vector<SubArc> bend_range_subarcs(std::mt19937_64& rng, int c) {

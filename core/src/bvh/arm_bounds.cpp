@@ -66,6 +66,7 @@ void piece_shape(double kappa, double len, int pieces, PieceShape& p) {
   const double sd = 2 * sh * ch, cd = (ch - sh) * (ch + sh);
   // arc_offset(κ, step) written out so that Z = step·sinc(θ) reuses sin θ (same formulas).
   const Vec3 c(-p.step * sh * sinc_from(h, sh), 0.0, p.step * sinc_from(theta, sd));
+  p.chord = p.step * sinc_from(h, sh);
   double ck = 1, sk = 0, x = 0, z = 0;
   for (int k = 0; k + 1 < p.pieces; ++k) {
     x += ck * c.x() - sk * c.z();

@@ -89,15 +89,18 @@ void prepare_section_bounds(PreparedArm& out, int si) {
   for (int a = d.first_arc; a < d.first_arc + d.arc_count; ++a) {
     const auto ua = static_cast<std::size_t>(a);
     out.arc_spheres[ua] = subarc_sphere(out.arcs[ua]);
-    // Piece spheres from the capsules' chords (one backbone evaluation per piece boundary).
+    // Piece spheres about the capsules' chord midpoints. Their radius is half the exact chord, the
+    // same for every piece, rather than half each computed chord's length (no square roots): the
+    // true piece lies in the ball of its true chord; the computed ends are off by the recurrence
+    // error (slack) and the rounding of the frames (10⁻¹⁵ of the coordinates).
     Capsule* caps_a = &out.capsules[ua * PreparedArm::kPiecesPerArc];
     subarc_piece_capsules(out.arcs[ua], shape, caps_a);
     PreparedArm::PieceSpheres& ps = out.pieces[ua];
+    const double half_chord = 0.5 * shape.chord * (1 + 1e-15) + shape.slack;
     for (int k = 0; k < PreparedArm::kPiecesPerArc; ++k) {
       const Vec3 centre = 0.5 * (caps_a[k].a + caps_a[k].b);
       ps.x[k] = centre.x(), ps.y[k] = centre.y(), ps.z[k] = centre.z();
-      ps.r[k] = 0.5 * (caps_a[k].b - caps_a[k].a).norm() * (1 + 1e-15) + 1e-15 * centre.cwiseAbs().maxCoeff() +
-                shape.slack;  // the boundaries' recurrence error (PieceShape)
+      ps.r[k] = half_chord + 1e-15 * centre.cwiseAbs().maxCoeff();
     }
   }
 }

@@ -46,6 +46,7 @@ struct PieceShape {
   PieceShape() {}  // user-provided, so that value-initialisation does not zero x and z
   int pieces = 1;
   double step = 0, sag = 0, slack = 0;
+  double chord = 0;  // every piece's chord length 2 sin(κ·step/2)/κ, to a few ulp
   // arc_offset(κ, (k+1)·step) for k < pieces − 1 only; the rest is left unset (not zeroed: this is
   // built per section per configuration).
   double x[kMaxPieces], z[kMaxPieces];
