@@ -267,15 +267,16 @@ bool section_collides(const PreparedArm& arm, const PreparedArm::SectionData& s,
     const unsigned pieces = static_cast<unsigned>(near >> (kPieces * (a - a0))) & kAllPieces;
     if (cull && !pieces) continue;
     const SubArc& arc = arm.arcs[a];
-    // The culling bounds first: against w + ε they dismiss most pairs for less than the wedge test
-    // costs (the clearance search, whose bound starts at +∞, keeps the wedge test first).
+    // The wedge test first: on a contact the pieces near a triangle beyond this sub-arc's wedge
+    // would cost a segment–triangle distance each and prove nothing (teapot contacts 2.40 ->
+    // 2.20 us, free configurations +1 %: they rarely get past the circle).
+    const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
+    if (side == WedgeSide::outside) continue;
     if (cull) {
       const Reach r = arc_reach(arm, a, t, cut, pieces, {s.w, flat, eps});
       if (r == Reach::beyond) continue;
       if (r == Reach::within) return true;
     }
-    const WedgeSide side = flat ? classify_triangle_wedge(arc, t.v[0], t.v[1], t.v[2], eps) : WedgeSide::inside;
-    if (side == WedgeSide::outside) continue;
     Vec3 pa, pt;
     if (clipped_distance(arc, t.v, side, eps, reach, true, pa, pt) <= reach) return true;
   }
