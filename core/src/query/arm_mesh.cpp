@@ -397,6 +397,82 @@ bool inside_closed(const PreparedArm& arm, const ExactObject& object, const Quer
 
 using detail::inside_closed;
 
+namespace {
+
+// Does section s meet the object tree (§4.5 traversal)? Its sub-arcs in groups whose pieces fit a
+// 64-bit mask, each group one descent.
+bool section_meets_tree(const PreparedArm& arm, const PreparedArm::SectionData& s, const ObjectBVH& bvh, double eps) {
+  const auto& nodes = bvh.nodes();
+  // A descent carries the set of its pieces still near the node (one bit each, so groups of at
+  // most 64 / kPieces sub-arcs): a child tests only the pieces its parent kept (§4.5).
+  constexpr int kArcsPerGroup = 64 / kPieces;
+  struct Entry {
+    int node;
+    std::uint64_t near;
+  };
+  Entry stack[128];
+  if (section_beyond_root(s, bvh, eps)) return false;  // what test(0, …) would say, first
+  const double reach = s.w + eps, cut = std::nextafter(reach, kInf);
+  const Vec3 blo = s.backbone_box.min(), bhi = s.backbone_box.max();
+  for (int a0 = s.first_arc; a0 < s.first_arc + s.arc_count; a0 += kArcsPerGroup) {
+    const int a1 = std::min(a0 + kArcsPerGroup, s.first_arc + s.arc_count);
+    const int bits = kPieces * (a1 - a0);
+    // The tests of a node against the pieces its parent kept: the pieces still near it, and
+    // how deep the nearest one reaches into it (d² − r², smaller first: a contact, when there
+    // is one, is found sooner; a free configuration visits the same nodes either way).
+    const auto test = [&](int ni, std::uint64_t parent, double& score) {
+      const ObjectBVH::Node& node = nodes[ni];
+      score = kInf;
+      // Prune by the section's tube AABB, then by its culling spheres (§4.5).
+      if (squared_distance_box_box(node.lo, node.hi, blo, bhi) > reach * reach) return std::uint64_t{0};
+      std::uint64_t near = 0;
+      for (int a = a0; a < a1; ++a) {
+        const int shift = kPieces * (a - a0);
+        unsigned pieces = static_cast<unsigned>(parent >> shift) & kAllPieces;
+        if (!pieces) continue;
+        const double ra = arm.arc_spheres[a].radius + reach;
+        if (squared_distance_point_box(arm.arc_spheres[a].centre, node.lo, node.hi) > ra * ra) continue;
+        const PreparedArm::PieceSpheres& ps = arm.pieces[a];
+        double d2[kPieces];
+        detail::piece_box_squared_distances(ps, node.lo, node.hi, pieces, d2);
+        for (; pieces; pieces &= pieces - 1) {
+          const int b = __builtin_ctz(pieces);
+          const double r = ps.r[b] + reach;
+          const double depth = d2[b] - r * r;
+          if (depth <= 0) near |= std::uint64_t{1} << (shift + b), score = std::min(score, depth);
+        }
+      }
+      return near;
+    };
+    double score;
+    const std::uint64_t root = test(0, bits == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1, score);
+    if (!root) continue;
+    int top = 0;
+    stack[top++] = {0, root};
+    while (top > 0) {
+      const Entry e = stack[--top];
+      const ObjectBVH::Node& node = nodes[e.node];
+      if (!node.leaf()) {
+        double sl, sr;
+        const std::uint64_t nl = test(node.first, e.near, sl), nr = test(node.first + 1, e.near, sr);
+        const bool left_first = sl <= sr;  // pushed last, popped first
+        if (nl && !left_first) stack[top++] = {node.first, nl};
+        if (nr) stack[top++] = {node.first + 1, nr};
+        if (nl && left_first) stack[top++] = {node.first, nl};
+        continue;
+      }
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const Tri t = tree_tri(bvh, k);
+        if (squared_distance_box_box(t.lo, t.hi, blo, bhi) > reach * reach) continue;
+        if (section_collides(arm, s, t, eps, true, a0, a1, e.near, cut)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptions& options) {
   const double eps = contact_tolerance(arm, object);
   if (options.traversal == Traversal::brute_force) {
@@ -411,91 +487,30 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
     return inside_closed(arm, object, options);
   }
   const ObjectBVH& bvh = object.bvh;
-  if (!bvh.empty()) {
-    const auto& nodes = bvh.nodes();
-    // A descent carries the set of its pieces still near the node (one bit each, so groups of at
-    // most 64 / kPieces sub-arcs): a child tests only the pieces its parent kept (§4.5).
-    constexpr int kArcsPerGroup = 64 / kPieces;
-    struct Entry {
-      int node;
-      std::uint64_t near;
-    };
-    Entry stack[128];
-    for (const auto& s : arm.sections) {
-      if (section_beyond_root(s, bvh, eps)) continue;  // what test(0, …) would say, first
-      const double reach = s.w + eps, cut = std::nextafter(reach, kInf);
-      const Vec3 blo = s.backbone_box.min(), bhi = s.backbone_box.max();
-      for (int a0 = s.first_arc; a0 < s.first_arc + s.arc_count; a0 += kArcsPerGroup) {
-        const int a1 = std::min(a0 + kArcsPerGroup, s.first_arc + s.arc_count);
-        const int bits = kPieces * (a1 - a0);
-        // The tests of a node against the pieces its parent kept: the pieces still near it, and
-        // how deep the nearest one reaches into it (d² − r², smaller first: a contact, when there
-        // is one, is found sooner; a free configuration visits the same nodes either way).
-        const auto test = [&](int ni, std::uint64_t parent, double& score) {
-          const ObjectBVH::Node& node = nodes[ni];
-          score = kInf;
-          // Prune by the section's tube AABB, then by its culling spheres (§4.5).
-          if (squared_distance_box_box(node.lo, node.hi, blo, bhi) > reach * reach) return std::uint64_t{0};
-          std::uint64_t near = 0;
-          for (int a = a0; a < a1; ++a) {
-            const int shift = kPieces * (a - a0);
-            unsigned pieces = static_cast<unsigned>(parent >> shift) & kAllPieces;
-            if (!pieces) continue;
-            const double ra = arm.arc_spheres[a].radius + reach;
-            if (squared_distance_point_box(arm.arc_spheres[a].centre, node.lo, node.hi) > ra * ra) continue;
-            const PreparedArm::PieceSpheres& ps = arm.pieces[a];
-            double d2[kPieces];
-            detail::piece_box_squared_distances(ps, node.lo, node.hi, pieces, d2);
-            for (; pieces; pieces &= pieces - 1) {
-              const int b = __builtin_ctz(pieces);
-              const double r = ps.r[b] + reach;
-              const double depth = d2[b] - r * r;
-              if (depth <= 0) near |= std::uint64_t{1} << (shift + b), score = std::min(score, depth);
-            }
-          }
-          return near;
-        };
-        double score;
-        const std::uint64_t root = test(0, bits == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1, score);
-        if (!root) continue;
-        int top = 0;
-        stack[top++] = {0, root};
-        while (top > 0) {
-          const Entry e = stack[--top];
-          const ObjectBVH::Node& node = nodes[e.node];
-          if (!node.leaf()) {
-            double sl, sr;
-            const std::uint64_t nl = test(node.first, e.near, sl), nr = test(node.first + 1, e.near, sr);
-            const bool left_first = sl <= sr;  // pushed last, popped first
-            if (nl && !left_first) stack[top++] = {node.first, nl};
-            if (nr) stack[top++] = {node.first + 1, nr};
-            if (nl && left_first) stack[top++] = {node.first, nl};
-            continue;
-          }
-          for (int k = node.first; k < node.first + node.count; ++k) {
-            const Tri t = tree_tri(bvh, k);
-            if (squared_distance_box_box(t.lo, t.hi, blo, bhi) > reach * reach) continue;
-            if (section_collides(arm, s, t, eps, true, a0, a1, e.near, cut)) return true;
-          }
-        }
-      }
-    }
-  }
+  if (!bvh.empty())
+    for (const auto& s : arm.sections)
+      if (section_meets_tree(arm, s, bvh, eps)) return true;
   return inside_closed(arm, object, options);
 }
 
 bool collide(const Arm& arm, CapModel caps, const ExactObject& object, const QueryOptions& options) {
   thread_local PreparedArm prepared;
   prepare_frames(arm, caps, prepared);
-  // The BVH collide reads no bound of a section beyond the root box (section_beyond_root, its
-  // first test): those are not built (about half the sections of the benchmark scenes). This
-  // partial arm never leaves this function.
-  const bool bvh = options.traversal == Traversal::bvh && !object.bvh.empty();
+  if (options.traversal == Traversal::brute_force || object.bvh.empty()) {
+    for (int i = 0; i < static_cast<int>(prepared.sections.size()); ++i) prepare_section_bounds(prepared, i);
+    return collide(prepared, object, options);
+  }
+  // Each section's bounds are built just before its descent, and only when the tree's root box
+  // is within its reach (section_beyond_root, the descent's first test): a contact found in one
+  // section spares the later sections' bounds. This partial arm never leaves this function.
   const double eps = contact_tolerance(prepared, object);
-  for (int i = 0; i < static_cast<int>(prepared.sections.size()); ++i)
-    if (!bvh || !section_beyond_root(prepared.sections[static_cast<std::size_t>(i)], object.bvh, eps))
-      prepare_section_bounds(prepared, i);
-  return collide(prepared, object, options);
+  for (int i = 0; i < static_cast<int>(prepared.sections.size()); ++i) {
+    const PreparedArm::SectionData& s = prepared.sections[static_cast<std::size_t>(i)];
+    if (section_beyond_root(s, object.bvh, eps)) continue;
+    prepare_section_bounds(prepared, i);
+    if (section_meets_tree(prepared, s, object.bvh, eps)) return true;
+  }
+  return inside_closed(prepared, object, options);
 }
 
 namespace detail {
