@@ -24,7 +24,7 @@ struct Builder {
     for (int k = begin; k < end; ++k) extend_by_triangle(order[k], lo, hi);
   }
 
-  // Below this depth the median split alone, so the depth stays below 32 + log2(n) (the
+  // From this depth down the median split alone, so the depth stays below 32 + log2(n) (the
   // traversals' fixed stacks) whatever the mesh.
   static constexpr int kSahDepth = 32;
   static constexpr int kBins = 16;
