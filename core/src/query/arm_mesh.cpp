@@ -166,7 +166,7 @@ inline bool beyond_an_edge(const Tri& t, const Vec3& p, double cut) {
 constexpr unsigned kAllPieces = (1u << kPieces) - 1;
 
 // What the culling bounds say of sub-arc a against a triangle: farther than the bound, maybe
-// nearer, or certainly within a given distance (ArcReach below).
+// nearer, or certainly within a given distance (arc_reach below).
 enum class Reach { beyond, maybe, within };
 
 // Can sub-arc a come closer than `bound` to the triangle (backbone distance)? `beyond` only when

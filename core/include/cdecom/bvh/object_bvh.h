@@ -22,8 +22,8 @@ class ObjectBVH {
 
   ObjectBVH() = default;
   // Binned surface-area (SAH) splits of the centroids, median splits where those fail or below
-  // depth 32; leaves hold at most leaf_size triangles (8: against 4, boolean medians −3 to −5 %
-  // and batch +3 %, distance within 1 %, bench_exact on the teapot and the bunnies).
+  // depth 32; leaves hold at most leaf_size triangles (8: against 4, boolean medians 3.5 % lower
+  // and batch 3 % higher, distance within 1 %, bench_exact on the teapot and the bunnies).
   // Deterministic. An empty mesh gives an empty tree.
   explicit ObjectBVH(const TriangleMesh& mesh, int leaf_size = 8);
 
