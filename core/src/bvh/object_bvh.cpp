@@ -100,7 +100,7 @@ struct Builder {
       clo = clo.cwiseMin(centroid[order[k]]);
       chi = chi.cwiseMax(centroid[order[k]]);
     }
-    int mid = begin + (end - begin) / 2;
+    int mid;
     if (depth >= kSahDepth || !sah_split(begin, end, clo, chi, mid)) {
       mid = begin + (end - begin) / 2;
       int axis = 0;

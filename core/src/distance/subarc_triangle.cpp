@@ -69,7 +69,8 @@ struct FeatureRegions {
   bool skip_face = false;
   const Vec3* B[3];
   const Vec3* V[3];
-  Vec3 E[3];
+  Vec3 E[3];     // E_i = V_{i+1} − V_i, bit for bit what (E) would form
+  double EE[3];  // |E_i|²
   double tol;
 
   // The triangle's corners and edges are the closest-point set-up's (ca = −ac, exactly).
@@ -80,7 +81,7 @@ struct FeatureRegions {
     tol = 16 * kUnitRoundoff * (lb + le) * le;
     bool below_end[3], above_start[3];
     for (int i = 0; i < 3; ++i) {
-      const double ee = E[i].squaredNorm();
+      const double ee = EE[i] = E[i].squaredNorm();
       bool before = true, beyond = true, short_of_end = true, past_start = true;
       for (int k = 0; k < 3; ++k) {
         const double s = (*B[k] - *V[i]).dot(E[i]);
@@ -235,8 +236,8 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
   for (int i = 0; i < 3; ++i) {
     const Vec3& a = *V[i];
     const Vec3& b = *V[(i + 1) % 3];
-    const Vec3 e = b - a;
-    const double ee = e.squaredNorm();
+    const Vec3& e = regions.E[i];  // b − a (a − c = −(c − a) exactly for the third)
+    const double ee = regions.EE[i];
     if (!(ee > 0)) continue;  // a point edge is a vertex, covered by (D)
     if (regions.skip_edge >> i & 1) continue;
     if (cannot_improve(distance_point_segment(M, a, b), rho, best.d)) continue;

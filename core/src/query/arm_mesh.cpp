@@ -400,7 +400,8 @@ using detail::inside_closed;
 namespace {
 
 // Does section s meet the object tree (§4.5 traversal)? Its sub-arcs in groups whose pieces fit a
-// 64-bit mask, each group one descent.
+// 64-bit mask, each group one descent. The callers have checked section_beyond_root, what the
+// root's test would say first.
 bool section_meets_tree(const PreparedArm& arm, const PreparedArm::SectionData& s, const ObjectBVH& bvh, double eps) {
   const auto& nodes = bvh.nodes();
   // A descent carries the set of its pieces still near the node (one bit each, so groups of at
@@ -411,7 +412,6 @@ bool section_meets_tree(const PreparedArm& arm, const PreparedArm::SectionData& 
     std::uint64_t near;
   };
   Entry stack[128];
-  if (section_beyond_root(s, bvh, eps)) return false;  // what test(0, …) would say, first
   const double reach = s.w + eps, cut = std::nextafter(reach, kInf);
   const Vec3 blo = s.backbone_box.min(), bhi = s.backbone_box.max();
   for (int a0 = s.first_arc; a0 < s.first_arc + s.arc_count; a0 += kArcsPerGroup) {
@@ -489,7 +489,7 @@ bool collide(const PreparedArm& arm, const ExactObject& object, const QueryOptio
   const ObjectBVH& bvh = object.bvh;
   if (!bvh.empty())
     for (const auto& s : arm.sections)
-      if (section_meets_tree(arm, s, bvh, eps)) return true;
+      if (!section_beyond_root(s, bvh, eps) && section_meets_tree(arm, s, bvh, eps)) return true;
   return inside_closed(arm, object, options);
 }
 
