@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -208,6 +209,47 @@ TEST(Bernstein, RandomKnownRoots) {
 
 // Degrees 5..12 (the sub-arc–sub-arc kernel uses 12; 5..11 are elevated to 12): known simple
 // roots, some outside [0, 1], and evaluation against the product form.
+// The refinement's contract (bernstein_roots.h): each simple root comes back within 2^-50 of a sign
+// change, up to the rounding of the coefficients it was refined on (subdivision errs by a few u·Σ|c|,
+// which moves a root by that over |p'|). Checked in long double (64-bit mantissa) on the double
+// coefficients themselves, so nominal-root rounding plays no part. Degrees 2, 3, 4 and 12.
+TEST(Bernstein, RefinedRootsBracketASignChangeWithin2ToMinus50) {
+  const auto eval = [](std::vector<long double> d, long double t) {
+    for (std::size_t r = 1; r < d.size(); ++r)
+      for (std::size_t k = 0; k + r < d.size(); ++k) d[k] = (1 - t) * d[k] + t * d[k + 1];
+    return d[0];
+  };
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(0, 1), s(-5, 5);
+  int checked = 0;
+  for (int it = 0; it < 20000; ++it) {
+    const int deg = std::array<int, 4>{2, 3, 4, 12}[it % 4];
+    std::vector<double> roots(deg);
+    for (double& x : roots) x = u(rng);
+    std::sort(roots.begin(), roots.end());
+    bool separated = true;
+    for (int k = 1; k < deg; ++k) separated &= roots[k] - roots[k - 1] > 0.02;
+    if (!separated || roots[0] < 1e-3 || roots[deg - 1] > 1 - 1e-3) continue;
+    const std::vector<double> c = from_roots(roots, s(rng));
+    const std::vector<long double> cl(c.begin(), c.end());
+    std::vector<long double> dc(deg);  // p' = D·Σ(c_{k+1} − c_k)·B_{k,D−1}
+    long double sum_abs = 0;
+    for (int k = 0; k < deg; ++k) dc[k] = deg * (cl[k + 1] - cl[k]);
+    for (long double x : cl) sum_abs += std::abs(x);
+    const std::vector<double> r = roots_of(c);
+    ASSERT_EQ(static_cast<int>(r.size()), deg) << it;
+    for (double x : r) {
+      const long double delta = 0x1p-50L + 64 * 0x1p-53L * sum_abs / std::abs(eval(dc, x));
+      const long double below = eval(cl, x - delta), above = eval(cl, x + delta);
+      EXPECT_TRUE((below < 0 && above > 0) || (below > 0 && above < 0))
+          << "degree " << deg << ", root " << x << ", delta " << static_cast<double>(delta) << ", case " << it;
+      ++checked;
+    }
+    if (HasFailure()) break;
+  }
+  EXPECT_GT(checked, 5000);
+}
+
 TEST(Bernstein, HigherDegreesKnownRoots) {
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> u(0.02, 0.98), outside(1.1, 2.0);

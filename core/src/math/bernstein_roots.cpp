@@ -1,5 +1,5 @@
 // Bernstein root isolation on [0, 1] (design note §4.2): Descartes' rule for Bernstein form,
-// de Casteljau subdivision to depth 50, safeguarded Newton refinement to |Δλ| ≤ 2^-50.
+// de Casteljau subdivision to depth 50, safeguarded Halley refinement to |Δλ| ≤ 2^-50.
 #include "cdecom/math/bernstein_roots.h"
 #include "cdecom/math/binomials.h"
 
@@ -38,28 +38,48 @@ void emit(BernsteinRoots& out, double x) {
   out.root[out.count++] = x;
 }
 
-// One polynomial's Newton steps in O(D) (de Casteljau costs O(D²)): p(t) = (1−t)^D·q(t/(1−t)) with
-// q(s) = Σ C(D,k)·c_k·s^k, by Horner for t ≤ ½, and the mirror image (reversed coefficients) for
-// t > ½, so that s ≤ 1. Its rounding, relative to Σ|c_k|·B_k(t), is that of de Casteljau's up to
-// a small factor: the terms of q are those of the Bernstein sum divided by (1−t)^D.
+// One polynomial's values and Halley steps in O(D) (de Casteljau costs O(D²)), by Horner in t on
+// the homogeneous form p(t) = Σ C(D,k)·c_k·t^k·v^(D−k), v = 1 − t, and likewise p' and p'' from the
+// coefficients' first and second differences. Every term is a product of numbers ≤ 1 with the
+// Bernstein term, so the rounding, relative to Σ|c_k|·B_k(t), is that of de Casteljau's up to a
+// small factor, and no division sits on the iteration's dependency chain (the one before it,
+// s = t/(1 − t), cost more time than its Horner steps).
 template <int D>
-struct NewtonSteps {
-  double fwd[D + 1], rev[D + 1];  // C(D,k)·c_k and C(D,k)·c_{D−k}
-  explicit NewtonSteps(const double* c) {
-    const double* C = kBinomial.c[D];
-    for (int k = 0; k <= D; ++k) fwd[k] = C[k] * c[k], rev[k] = C[k] * c[D - k];
+struct HalleySteps {
+  double b[D + 1], e[D], f[D > 1 ? D - 1 : 1];  // p, p', p'': binomials and D·(D−1) folded in
+  explicit HalleySteps(const double* c) {
+    for (int k = 0; k <= D; ++k) b[k] = kBinomial.c[D][k] * c[k];
+    for (int k = 0; k < D; ++k) e[k] = D * kBinomial.c[D - 1][k] * (c[k + 1] - c[k]);
+    if constexpr (D > 1)
+      for (int k = 0; k < D - 1; ++k) f[k] = D * (D - 1) * kBinomial.c[D - 2][k] * (c[k + 2] - 2 * c[k + 1] + c[k]);
   }
-  // The sign of p(t) (as a value of that sign, 0 when p(t) rounds to 0) and the step p(t)/p'(t).
+  // p(t) (its sign: 0 when it rounds to 0), and the Halley step p·p' / (p'² − p·p''/2) in `step`.
   double at(double t, double& step) const {
-    const bool left = t <= 0.5;
-    const double* d = left ? fwd : rev;
-    const double u = left ? t : 1 - t, v = 1 - u, s = u / v;  // u: distance to the nearer end
-    double q = d[D], dq = 0;
-    for (int k = D - 1; k >= 0; --k) dq = dq * s + q, q = q * s + d[k];
-    // p/p' from p = v^D·q(s), s = u/v: dp/du = v^(D−2)·(q' − D·v·q), and p' = ±dp/du.
-    const double ratio = v * v * q / (dq - D * v * q);
-    step = left ? ratio : -ratio;
-    return q;
+    double vp[D + 1];
+    powers(t, vp);
+    double p = b[D], dp = e[D - 1], d2p = 0;
+    for (int k = D - 1; k >= 0; --k) p = p * t + b[k] * vp[D - k];
+    for (int k = D - 2; k >= 0; --k) dp = dp * t + e[k] * vp[D - 1 - k];
+    if constexpr (D > 1) {
+      d2p = f[D - 2];
+      for (int k = D - 3; k >= 0; --k) d2p = d2p * t + f[k] * vp[D - 2 - k];
+    }
+    step = p * dp / (dp * dp - 0.5 * p * d2p);
+    return p;
+  }
+  double value(double t) const {
+    double vp[D + 1];
+    powers(t, vp);
+    double p = b[D];
+    for (int k = D - 1; k >= 0; --k) p = p * t + b[k] * vp[D - k];
+    return p;
+  }
+
+ private:
+  static void powers(double t, double* vp) {  // vp[k] = (1 − t)^k
+    const double v = 1 - t;
+    vp[0] = 1;
+    for (int k = 1; k <= D; ++k) vp[k] = vp[k - 1] * v;
   }
 };
 
@@ -83,28 +103,55 @@ void split(const Poly<D, K>& p, Poly<D, K>& left, Poly<D, K>& right) {
   }
 }
 
-// Exactly one simple root between f(0) = c_0 and f(1) = c_D of opposite signs: Newton's method
-// kept inside the bracket (design note §4.2 names bisection or Illinois; Newton, its steps in O(D)
-// by NewtonSteps, converges quadratically, and the bracket still ends ≤ 2^-50 wide).
-// A step that would leave the bracket, or would not halve the step before it, bisects instead.
+// Halley steps below this (local parameter) leave the next iterate within about K·2^-51 of the
+// root (cubic convergence, K a ratio of derivatives, near 1 or below on the kernels' polynomials).
+constexpr double kProbeStep = 0x1p-17;
+
+// Exactly one simple root between f(0) = c_0 and f(1) = c_D of opposite signs: Halley's method
+// kept inside the bracket (design note §4.2 names bisection or Illinois; Halley converges
+// cubically, and the bracket still ends ≤ 2^-50 wide). It starts where the control polygon
+// crosses zero. A step that would leave the bracket, or would not halve the step before it,
+// bisects instead. Only signs move the bracket, so the answer's guarantee never rests on a
+// convergence estimate; the estimates only decide where to look.
 template <int D>
 double refine(const double* c, double a, double b) {
-  const NewtonSteps<D> newton(c);
+  const HalleySteps<D> halley(c);
   double lo = 0, hi = 1, flo = c[0];
   const double tol = kRootTol / (b - a);  // in the local parameter
-  double x = c[0] / (c[0] - c[D]);  // regula falsi from the ends
+  double x = 0.5;
+  for (int k = 0; k < D; ++k)
+    if ((c[k] < 0) != (c[k + 1] < 0)) {
+      x = (k + c[k] / (c[k] - c[k + 1])) / D;
+      break;
+    }
   if (!(x > lo && x < hi)) x = 0.5;
   double last_step = 1;
   for (int it = 0; it < 200; ++it) {
     double step;
-    const double fx = newton.at(x, step);
+    const double fx = halley.at(x, step);
     if (fx == 0) return a + x * (b - a);
-    if ((fx < 0) == (flo < 0))
-      lo = x, flo = fx;
-    else
-      hi = x;
+    const bool below = (fx < 0) == (flo < 0);  // x is on lo's side: selects, not branches
+    lo = below ? x : lo, flo = below ? fx : flo, hi = below ? hi : x;
     if (!(hi - lo > tol)) break;
-    // Newton converges from one side and leaves the bracket's far end behind: once the step is
+    // Once the step is small the next iterate is all but the root: two values 0.45·tol either
+    // side of it, independent of each other, close the bracket in one evaluation's time instead
+    // of a further step and an overshoot. When they do not, they still narrow it.
+    if (std::abs(step) < kProbeStep) {
+      const double y = x - step, y0 = y - 0.45 * tol, y1 = y + 0.45 * tol;
+      if (y0 > lo && y1 < hi) {
+        const double f0 = halley.value(y0), f1 = halley.value(y1);
+        if (f0 == 0) return a + y0 * (b - a);
+        if (f1 == 0) return a + y1 * (b - a);
+        if ((f0 < 0) != (flo < 0))
+          hi = y0;  // the root is below y0 (one root in the interval: f1 is then on hi's side too)
+        else if ((f1 < 0) != (flo < 0))
+          lo = y0, flo = f0, hi = y1;
+        else
+          lo = y1, flo = f1;
+        if (!(hi - lo > tol)) break;
+      }
+    }
+    // Halley converges from one side and leaves the bracket's far end behind: once the step is
     // below the tolerance, aim a little past the root so the next value brackets it from there.
     if (std::abs(step) < tol) step += std::copysign(0.5 * tol, step);
     double next = x - step;

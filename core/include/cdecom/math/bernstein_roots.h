@@ -1,7 +1,7 @@
 #pragma once
 // Real roots on [0, 1] of a polynomial in Bernstein form (degree 1..12; the sub-arc–triangle
 // kernel uses 2 and 4, the sub-arc–sub-arc kernel 12; degrees 5..11 are elevated to 12),
-// by Descartes' rule of signs with de Casteljau subdivision and Illinois refinement (design note
+// by Descartes' rule of signs with de Casteljau subdivision and Halley refinement (design note
 // §4.2). Coefficients whose magnitude is below 32u·(sum of |terms| of their formula) are treated
 // as sign-ambiguous; they force subdivision, and an interval whose coefficients are all ambiguous
 // emits {a, (a+b)/2, b} (this covers identically-zero polynomials); so does an interval of width
