@@ -66,7 +66,7 @@ inline bool cannot_improve(double dist_m, double rho, double best) { return dist
 // direction errs by u·diam²/(2·area) (triangle_normal.h), the in-plane normals' tests by that much more.
 struct FeatureRegions {
   int skip_edge = 0, skip_vertex = 0;  // bit i: edge i, vertex i
-  bool skip_face = false;
+  int skip_face = 0;
   const Vec3* B[3];
   const Vec3* V[3];
   Vec3 E[3];     // E_i = V_{i+1} − V_i, bit for bit what (E) would form
@@ -79,20 +79,21 @@ struct FeatureRegions {
     double lb = 0, le = 0;
     for (int k = 0; k < 3; ++k) lb = std::max(lb, norm1(*B[k] - *V[0])), le = std::max(le, norm1(E[k]));
     tol = 16 * kUnitRoundoff * (lb + le) * le;
-    bool below_end[3], above_start[3];
+    // Flags as bits and & rather than branches: they vary unpredictably from pair to pair, and
+    // mispredicted branches cost this kernel more time than its arithmetic.
+    int below_end[3], above_start[3];
     for (int i = 0; i < 3; ++i) {
       const double ee = EE[i] = E[i].squaredNorm();
-      bool before = true, beyond = true, short_of_end = true, past_start = true;
+      int before = 1, beyond = 1, short_of_end = 1, past_start = 1;
       for (int k = 0; k < 3; ++k) {
         const double s = (*B[k] - *V[i]).dot(E[i]);
         before &= s < -tol, past_start &= s > tol;
         beyond &= s > ee + tol, short_of_end &= s < ee - tol;
       }
-      if (before || beyond) skip_edge |= 1 << i;
+      skip_edge |= (before | beyond) << i;
       below_end[i] = short_of_end, above_start[i] = past_start;
     }
-    for (int j = 0; j < 3; ++j)
-      if (below_end[(j + 2) % 3] || above_start[j]) skip_vertex |= 1 << j;
+    for (int j = 0; j < 3; ++j) skip_vertex |= (below_end[(j + 2) % 3] | above_start[j]) << j;
   }
 
   // The in-plane tests, for a triangle with a reliable unit normal n; ratio = diam²/(2·area).
@@ -100,13 +101,13 @@ struct FeatureRegions {
     const double tol_q = 4 * tol * (1 + ratio);
     for (int i = 0; i < 3; ++i) {
       const Vec3 out = E[i].cross(n);  // outward for the orientation of n
-      bool inner = true, outer = true;
+      int inner = 1, outer = 1;
       for (int k = 0; k < 3; ++k) {
         const double q = (*B[k] - *V[i]).dot(out);
         inner &= q < -tol_q, outer &= q > tol_q;
       }
-      if (inner) skip_edge |= 1 << i;
-      if (outer) skip_face = true;
+      skip_edge |= inner << i;
+      skip_face |= outer;
     }
   }
 };
@@ -183,7 +184,7 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
     const double h[3] = {n.dot(d[0]), n.dot(d[1]), n.dot(d[2])};
 
     // (A) Crossing: roots of the height numerator H with coefficients (h0, ωh1, h2).
-    const bool one_side = (h[0] > 0 && h[1] > 0 && h[2] > 0) || (h[0] < 0 && h[1] < 0 && h[2] < 0);
+    const bool one_side = ((h[0] > 0) & (h[1] > 0) & (h[2] > 0)) | ((h[0] < 0) & (h[1] < 0) & (h[2] < 0));
     if (!one_side && !regions.skip_face) {
       const double c[3] = {h[0], w * h[1], h[2]};
       const double m[3] = {abs_dot(n, d[0]), w * abs_dot(n, d[1]), abs_dot(n, d[2])};
@@ -222,10 +223,11 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
     if (decided()) return result();
   }
 
-  // (D) Triangle vertices against the arc (interior and ends), §2 formula.
-  for (int j = 0; j < 3; ++j) {
+  // (D) Triangle vertices against the arc (interior and ends), §2 formula. The loop runs over the
+  // set bits of the vertices not skipped (one branch a vertex taken, not two).
+  for (unsigned todo = ~regions.skip_vertex & 7u; todo; todo &= todo - 1) {
+    const int j = __builtin_ctz(todo);
     const Vec3* v = V[j];
-    if (regions.skip_vertex >> j & 1) continue;
     if (cannot_improve((*v - M).norm(), rho, best.d)) continue;
     best.offer_vertex(detail::nearest_on_subarc(*v, arc), *v);
     if (decided()) return result();
@@ -233,13 +235,13 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
 
   // (E) Edge interiors against the arc interior: the Bernstein quartic G = M·T̃.
   const double t1[3] = {norm1(tau[0]), norm1(tau[1]), norm1(tau[2])};
-  for (int i = 0; i < 3; ++i) {
+  for (unsigned todo = ~regions.skip_edge & 7u; todo; todo &= todo - 1) {
+    const int i = __builtin_ctz(todo);
     const Vec3& a = *V[i];
     const Vec3& b = *V[(i + 1) % 3];
     const Vec3& e = regions.E[i];  // b − a (a − c = −(c − a) exactly for the third)
     const double ee = regions.EE[i];
     if (!(ee > 0)) continue;  // a point edge is a vertex, covered by (D)
-    if (regions.skip_edge >> i & 1) continue;
     if (cannot_improve(distance_point_segment(M, a, b), rho, best.d)) continue;
     const Vec3 P[3] = {arc.B0 - a, arc.B1 - a, arc.B2 - a};
     const auto project = [&](const Vec3& v) { return Vec3(v - (e.dot(v) / ee) * e); };
