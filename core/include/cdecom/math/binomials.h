@@ -1,6 +1,6 @@
 #pragma once
 // Binomial coefficients C(n, k), n ≤ 12 (the Bernstein degrees the kernels use), as a compile-time
-// table: the Bernstein products and Newton steps use them as constants in their hot loops.
+// table: the Bernstein products and Halley steps use them as constants in their hot loops.
 namespace cdecom {
 
 struct BinomialTable {
