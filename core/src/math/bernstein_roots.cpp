@@ -42,8 +42,8 @@ void emit(BernsteinRoots& out, double x) {
 // the homogeneous form p(t) = Σ C(D,k)·c_k·t^k·v^(D−k), v = 1 − t, and likewise p' and p'' from the
 // coefficients' first and second differences. Every term is a product of numbers ≤ 1 with the
 // Bernstein term, so the rounding, relative to Σ|c_k|·B_k(t), is that of de Casteljau's up to a
-// small factor, and no division sits on the iteration's dependency chain (the one before it,
-// s = t/(1 − t), cost more time than its Horner steps).
+// small factor. Only the step's own division is left on the iteration's dependency chain: the
+// former form, Horner in s = t/(1 − t), divided before its first step (the kernel 0.62 → 0.55 µs).
 template <int D>
 struct HalleySteps {
   double b[D + 1], e[D], f[D > 1 ? D - 1 : 1];  // p, p', p'': binomials and D·(D−1) folded in
@@ -103,8 +103,10 @@ void split(const Poly<D, K>& p, Poly<D, K>& left, Poly<D, K>& right) {
   }
 }
 
-// Halley steps below this (local parameter) leave the next iterate within about K·2^-51 of the
-// root (cubic convergence, K a ratio of derivatives, near 1 or below on the kernels' polynomials).
+// After a Halley step below this (local parameter) the next iterate is within about K·2^-51 of the
+// root (cubic convergence; K, a ratio of derivatives, is rarely far above 1). Where it is, the
+// probes below miss and the iteration simply goes on; earlier probes (2^-10 … 2^-14) missed more
+// often than they saved.
 constexpr double kProbeStep = 0x1p-17;
 
 // Exactly one simple root between f(0) = c_0 and f(1) = c_D of opposite signs: Halley's method
