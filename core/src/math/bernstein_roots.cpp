@@ -57,22 +57,16 @@ struct HalleySteps {
   double at(double t, double& step) const {
     double vp[D + 1];
     powers(t, vp);
-    double p = b[D], dp = e[D - 1], d2p = 0;
-    for (int k = D - 1; k >= 0; --k) p = p * t + b[k] * vp[D - k];
-    for (int k = D - 2; k >= 0; --k) dp = dp * t + e[k] * vp[D - 1 - k];
-    if constexpr (D > 1) {
-      d2p = f[D - 2];
-      for (int k = D - 3; k >= 0; --k) d2p = d2p * t + f[k] * vp[D - 2 - k];
-    }
+    const double p = horner<D>(b, t, vp), dp = horner<D - 1>(e, t, vp);
+    double d2p = 0;
+    if constexpr (D > 1) d2p = horner<D - 2>(f, t, vp);
     step = p * dp / (dp * dp - 0.5 * p * d2p);
     return p;
   }
   double value(double t) const {
     double vp[D + 1];
     powers(t, vp);
-    double p = b[D];
-    for (int k = D - 1; k >= 0; --k) p = p * t + b[k] * vp[D - k];
-    return p;
+    return horner<D>(b, t, vp);
   }
 
  private:
@@ -80,6 +74,13 @@ struct HalleySteps {
     const double v = 1 - t;
     vp[0] = 1;
     for (int k = 1; k <= D; ++k) vp[k] = vp[k - 1] * v;
+  }
+  // Σ_k a_k·t^k·(1 − t)^(N−k), Horner in t.
+  template <int N>
+  static double horner(const double* a, double t, const double* vp) {
+    double r = a[N];
+    for (int k = N - 1; k >= 0; --k) r = r * t + a[k] * vp[N - k];
+    return r;
   }
 };
 
