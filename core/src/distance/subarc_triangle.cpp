@@ -90,7 +90,8 @@ struct FeatureRegions {
         before &= s < -tol, past_start &= s > tol;
         beyond &= s > ee + tol, short_of_end &= s < ee - tol;
       }
-      skip_edge |= (before | beyond) << i;
+      // A point edge (ee = 0) has no interior: it is a vertex, covered by (D).
+      skip_edge |= (before | beyond | !(ee > 0)) << i;
       below_end[i] = short_of_end, above_start[i] = past_start;
     }
     for (int j = 0; j < 3; ++j) skip_vertex |= (below_end[(j + 2) % 3] | above_start[j]) << j;
@@ -241,7 +242,6 @@ SubArcTriangleResult distance_subarc_triangle(const SubArc& arc, const Vec3& v0,
     const Vec3& b = *V[(i + 1) % 3];
     const Vec3& e = regions.E[i];  // b − a (a − c = −(c − a) exactly for the third)
     const double ee = regions.EE[i];
-    if (!(ee > 0)) continue;  // a point edge is a vertex, covered by (D)
     if (cannot_improve(distance_point_segment(M, a, b), rho, best.d)) continue;
     const Vec3 P[3] = {arc.B0 - a, arc.B1 - a, arc.B2 - a};
     const auto project = [&](const Vec3& v) { return Vec3(v - (e.dot(v) / ee) * e); };
